@@ -1,0 +1,313 @@
+/* fm_estimate: checks the matches, normalises them, runs the chosen linear
+ * method and packs the result. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/* Fewest matches each method needs, in FMI_METHOD_* order. */
+static const size_t min_matches[] = {7, 8, 8, 8};
+
+static int compare_rows4(const void *a, const void *b)
+{
+  const double *p = a, *q = b;
+  int k;
+  for (k = 0; k < 4; k++)
+    if (p[k] != q[k])
+      return p[k] < q[k] ? -1 : 1;
+  return 0;
+}
+
+/* Number of distinct matches (exact duplicates counted once), or 0 when out
+ * of memory. */
+static size_t count_distinct(size_t n, const double *x1, const double *x2)
+{
+  double *rows = malloc(4 * n * sizeof *rows);
+  size_t i, distinct = 0;
+  if (!rows)
+    return 0;
+  for (i = 0; i < n; i++) {
+    rows[4 * i] = x1[2 * i];
+    rows[4 * i + 1] = x1[2 * i + 1];
+    rows[4 * i + 2] = x2[2 * i];
+    rows[4 * i + 3] = x2[2 * i + 1];
+  }
+  qsort(rows, n, 4 * sizeof *rows, compare_rows4);
+  for (i = 0; i < n; i++)
+    if (i == 0 || compare_rows4(&rows[4 * i], &rows[4 * (i - 1)]) != 0)
+      distinct++;
+  free(rows);
+  return distinct;
+}
+
+/* Identical or collinear points of one image make F undetermined. */
+static fm_status check_spread(fm_estimator *self, int image, size_t n,
+                              const double *x, double tolerance)
+{
+  double major, minor;
+  fmi_points_spread(n, x, &major, &minor);
+  if (major == 0) {
+    fmi_message_set(self->message, "all points of image %d are identical",
+                    image);
+    return FM_EDEGENERATE;
+  }
+  if (minor <= tolerance * major) {
+    fmi_message_set(self->message,
+                    "the points of image %d are collinear: F is not "
+                    "determined", image);
+    return FM_EDEGENERATE;
+  }
+  return FM_OK;
+}
+
+static fm_status check_matches(fm_estimator *self, const fm_result *r,
+                               const double *x1, const double *x2)
+{
+  double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
+  size_t i, n = r->n, need = min_matches[r->method], distinct;
+  fm_status status;
+  if (n < need) {
+    fmi_message_set(self->message,
+                    "method '%s' needs at least %zu matches, got %zu",
+                    r->method_name, need, n);
+    return FM_ETOOFEW;
+  }
+  for (i = 0; i < n; i++)
+    if (!fmi_all_finite(2, &x1[2 * i]) || !fmi_all_finite(2, &x2[2 * i])) {
+      fmi_message_set(self->message,
+                      "match %zu of %zu (counting from 1) has a NaN or "
+                      "infinite coordinate", i + 1, n);
+      return FM_ENONFINITE;
+    }
+  distinct = count_distinct(n, x1, x2);
+  if (distinct == 0) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  if (distinct < need) {
+    fmi_message_set(self->message,
+                    "only %zu of the %zu matches are distinct; method '%s' "
+                    "needs %zu", distinct, n, r->method_name, need);
+    return FM_EDEGENERATE;
+  }
+  status = check_spread(self, 1, n, x1, tolerance);
+  if (status == FM_OK)
+    status = check_spread(self, 2, n, x2, tolerance);
+  return status;
+}
+
+/* The linear system must leave F unique: a null space of U_n of dimension
+ * 1 (2 for the 7-point, whose cubic then picks F). Noise-free coplanar
+ * points, for one, leave it larger (Sect. 5.2). */
+static fm_status check_rank(fm_estimator *self, int method, size_t n,
+                            const double s[9])
+{
+  double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
+  int k = method == FMI_METHOD_7POINT ? 6 : 7;
+  if (s[k] <= tolerance * s[0]) {
+    fmi_message_set(self->message,
+                    "the %zu matches leave F undetermined: U_n has rank "
+                    "below %d (coplanar scene points, or a critical "
+                    "configuration; Sect. 5.2)", n, k + 1);
+    return FM_EDEGENERATE;
+  }
+  return FM_OK;
+}
+
+/* The method's solutions in normalised coordinates; returns their count, 0
+ * on failure (with the message set). */
+static int solve(fm_estimator *self, const fm_result *r, const double R[81],
+                 const double Vt[81], double F[FM_MAX_SOLUTIONS][9])
+{
+  int method = r->method;
+  double rcond = self->options[FMI_EST_RANK_TOLERANCE].real;
+  int enforce = self->options[FMI_EST_ENFORCE_RANK2].integer != 0;
+  int count = 1;
+  switch (method) {
+  case FMI_METHOD_7POINT:
+    count = fmi_seven_point(Vt, F);
+    break;
+  case FMI_METHOD_8POINT:
+    fmi_eight_point(Vt, F[0]);
+    break;
+  case FMI_METHOD_8POINT_FIXED:
+    if (fmi_eight_point_fixed(R, rcond, F[0]) != FM_OK)
+      count = 0;
+    break;
+  case FMI_METHOD_RANK2:
+    enforce = 0; /* the solution is singular by construction */
+    if (fmi_rank2_analytic(R, rcond, F[0]) != FM_OK)
+      count = 0;
+    break;
+  }
+  if (count == 0)
+    fmi_message_set(self->message, "method '%s' found no solution: the "
+                    "matches are degenerate for it", r->method_name);
+  else if (enforce && (method == FMI_METHOD_8POINT ||
+                       method == FMI_METHOD_8POINT_FIXED))
+    fm_closest_singular(F[0], F[0]);
+  return count;
+}
+
+static double rms_sampson(const double F[9], size_t n, const double *x1,
+                          const double *x2)
+{
+  double sum = 0;
+  size_t i;
+  for (i = 0; i < n; i++) {
+    double d = fmi_sampson(F, &x1[2 * i], &x2[2 * i]);
+    sum += d * d;
+  }
+  return sqrt(sum / (double)n);
+}
+
+/* Several solutions from more than 7 matches: best RMS Sampson first. With
+ * exactly 7 all fit exactly and keep the order of the cubic's roots. */
+static void rank_solutions(int count, double F[FM_MAX_SOLUTIONS][9], size_t n,
+                           const double *x1, const double *x2)
+{
+  double score[FM_MAX_SOLUTIONS], tmp[9], t;
+  int i, j;
+  if (count < 2 || n <= 7)
+    return;
+  for (i = 0; i < count; i++)
+    score[i] = rms_sampson(F[i], n, x1, x2);
+  for (i = 1; i < count; i++)
+    for (j = i; j > 0 && score[j] < score[j - 1]; j--) {
+      t = score[j]; score[j] = score[j - 1]; score[j - 1] = t;
+      memcpy(tmp, F[j], sizeof tmp);
+      memcpy(F[j], F[j - 1], sizeof tmp);
+      memcpy(F[j - 1], tmp, sizeof tmp);
+    }
+}
+
+/* F = T2^T Fn T1 (Sect. 3.2.5 in libfm's convention), unit norm. */
+static fm_status denormalize(const double T1[9], const double T2[9],
+                             const double Fn[9], double F[9])
+{
+  double T2t[9];
+  fmi_transpose3(T2, T2t);
+  fmi_mul3(T2t, Fn, F);
+  fmi_mul3(F, T1, F);
+  return fm_normalize_F(F, F);
+}
+
+static void fill_residuals(fm_result *r, const double *x1, const double *x2)
+{
+  size_t i, n = r->n;
+  for (i = 0; i < n; i++) {
+    const double *p1 = &x1[2 * i], *p2 = &x2[2 * i];
+    r->residuals[i] = fmi_algebraic(r->F[0], p1, p2);
+    r->residuals[n + i] = fmi_symmetric(r->F[0], p1, p2);
+    r->residuals[2 * n + i] = fmi_sampson(r->F[0], p1, p2);
+  }
+}
+
+/* Normalise, reduce U_n, check its rank and solve: the solutions in pixels
+ * into r. */
+static fm_status run_method(fm_estimator *self, fm_result *r,
+                            const double *x1, const double *x2,
+                            double *work /* 4 n */)
+{
+  size_t n = r->n;
+  double T1[9], T2[9], R[81], s[9], Vt[81], Fn[FM_MAX_SOLUTIONS][9];
+  double *xn1 = work, *xn2 = work + 2 * n;
+  fm_status status;
+  int k;
+  status = fmi_normalize_points(r->normalization, n, x1, T1, xn1);
+  if (status == FM_OK)
+    status = fmi_normalize_points(r->normalization, n, x2, T2, xn2);
+  if (status != FM_OK) {
+    fmi_message_set(self->message, "cannot normalise the points");
+    return status;
+  }
+  status = fmi_design_reduce(n, xn1, xn2, R);
+  if (status == FM_OK)
+    status = fmi_svd9(R, s, Vt);
+  if (status != FM_OK) {
+    fmi_message_set(self->message, "LAPACK failed on the design matrix");
+    return status;
+  }
+  status = check_rank(self, r->method, n, s);
+  if (status != FM_OK)
+    return status;
+  /* kappa = lambda_1 / lambda_8 of U^T U = (s_1 / s_8)^2, Sect. 3.2.5. */
+  r->kappa = s[7] > 0 ? (s[0] / s[7]) * (s[0] / s[7]) : HUGE_VAL;
+  r->count = solve(self, r, R, Vt, Fn);
+  if (r->count == 0)
+    return FM_EDEGENERATE;
+  for (k = 0; k < r->count; k++)
+    if (denormalize(T1, T2, Fn[k], r->F[k]) != FM_OK) {
+      fmi_message_set(self->message, "method '%s' returned F = 0",
+                      r->method_name);
+      return FM_EDEGENERATE;
+    }
+  rank_solutions(r->count, r->F, n, x1, x2);
+  return FM_OK;
+}
+
+/* A result for n matches with the options of self, not yet computed. */
+static fm_result *new_result(const fm_estimator *self, size_t n)
+{
+  size_t count;
+  const fmi_option_def *defs = fmi_options_table(FM_TABLE_ESTIMATOR, &count);
+  fm_result *r = calloc(1, sizeof *r);
+  if (r && !(r->residuals = malloc(3 * (n ? n : 1) * sizeof *r->residuals))) {
+    free(r);
+    return NULL;
+  }
+  if (r) {
+    r->n = n;
+    r->method = (int)self->options[FMI_EST_METHOD].integer;
+    r->normalization = (int)self->options[FMI_EST_NORMALIZATION].integer;
+    fmi_option_choice_name(&defs[FMI_EST_METHOD], r->method, r->method_name,
+                           sizeof r->method_name);
+    fmi_option_choice_name(&defs[FMI_EST_NORMALIZATION], r->normalization,
+                           r->normalization_name,
+                           sizeof r->normalization_name);
+  }
+  return r;
+}
+
+fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
+                      const double *x2, fm_result **result)
+{
+  fm_result *r;
+  double *work = NULL;
+  fm_status status;
+  if (result)
+    *result = NULL;
+  if (!self)
+    return FM_EINVAL;
+  self->message[0] = '\0';
+  if (!result || (n > 0 && (!x1 || !x2))) {
+    fmi_message_set(self->message, "fm_estimate: NULL argument");
+    return FM_EINVAL;
+  }
+  r = new_result(self, n);
+  if (!r) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  status = check_matches(self, r, x1, x2);
+  if (status == FM_OK && !(work = malloc(4 * n * sizeof *work))) {
+    fmi_message_set(self->message, "out of memory");
+    status = FM_ENOMEM;
+  }
+  if (status == FM_OK)
+    status = run_method(self, r, x1, x2, work);
+  free(work);
+  if (status == FM_OK && fm_epipoles(r->F[0], r->e1, r->e2) != FM_OK) {
+    fmi_message_set(self->message, "the estimate has rank below 2: the "
+                    "matches are degenerate");
+    status = FM_EDEGENERATE;
+  }
+  if (status != FM_OK) {
+    fm_result_free(r);
+    return status;
+  }
+  fill_residuals(r, x1, x2);
+  *result = r;
+  return FM_OK;
+}

@@ -1,0 +1,142 @@
+/* libfm — fm_estimator.h: estimating F from point matches.
+ *
+ * An fm_estimator holds options (see fm_options.h for the table, or
+ * `fmatrix --help`); fm_estimate() runs it on n matches and returns an
+ * fm_result with F, every solution the method found, the epipoles, the
+ * residuals and diagnostics.
+ *
+ * Points are pixel coordinates as n x 2 row-major arrays (x0 y0 x1 y1 ...);
+ * x1[i] in image 1 matches x2[i] in image 2, and the estimate satisfies
+ * x2^T F x1 = 0. Every F returned has unit Frobenius norm and the sign that
+ * makes its entry of largest magnitude positive (the first such entry in
+ * row-major order when several tie), so that results compare directly.
+ *
+ * Methods (option "method"; sections of Zhang's review):
+ *   "7point"        exact solution from 7 matches, Sect. 3.1: one to three
+ *                   solutions, all returned. With more than 7 matches the
+ *                   two-dimensional least-squares null space is used and the
+ *                   solutions are ranked by RMS Sampson distance.
+ *   "8point"        eigen analysis with ||f|| = 1, Sect. 3.2.2 (computed by
+ *                   SVD of U_n), then rank 2 by SVD, Sect. 3.2.3.
+ *   "8point-fixed"  linear least squares with one coefficient of F fixed to
+ *                   1, Sect. 3.2.1; all nine choices are tried and the one
+ *                   with the smallest ||U_n f|| / ||f|| is kept.
+ *   "rank2"         analytic method with the rank-2 constraint, Sect. 3.3:
+ *                   all 36 pairs of free coefficients, up to 108 candidates,
+ *                   the one with the smallest ||U_n f|| (||f|| = 1) kept.
+ * Coordinates are normalised inside every method (option "normalization",
+ * Sect. 3.2.5) and F is mapped back to pixels.
+ */
+#ifndef FM_ESTIMATOR_H
+#define FM_ESTIMATOR_H
+
+#include <stddef.h>
+#include "fm_base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct fm_estimator fm_estimator;
+typedef struct fm_result fm_result;
+
+/* The largest number of solutions a result can hold (the 7-point's cubic). */
+#define FM_MAX_SOLUTIONS 3
+
+/* Distances between a match and the epipolar geometry, all in pixels except
+ * the algebraic residual. */
+typedef enum fm_distance {
+  FM_DISTANCE_ALGEBRAIC = 0, /* x2^T F x1 with ||F||_Frobenius = 1 (no unit) */
+  FM_DISTANCE_SYMMETRIC = 1, /* sqrt((d1^2 + d2^2) / 2): d1, d2 the distances
+                                of x1, x2 to their epipolar lines F^T x2 and
+                                F x1 (the RMS of the two, eq. (15)) */
+  FM_DISTANCE_SAMPSON = 2    /* first-order geometric distance, eq. (21) */
+} fm_distance;
+
+/* ---- create and destroy ------------------------------------------------ */
+
+/* A new estimator with every option at its default. NULL when out of memory. */
+FM_API fm_estimator *fm_estimator_new(void);
+/* A copy with the same options. NULL when out of memory or self is NULL. */
+FM_API fm_estimator *fm_estimator_copy(const fm_estimator *self);
+/* Frees the estimator; NULL is a no-op. */
+FM_API void fm_estimator_free(fm_estimator *self);
+
+/* ---- set and get options (names from FM_TABLE_ESTIMATOR) -------------- */
+
+/* Each setter returns FM_OK, or FM_EINVAL for an unknown name, a value of
+ * the wrong type or out of range (the option then keeps its value, and
+ * fm_estimator_message() says why). set_string accepts every type written as
+ * text ("0.99", "42", "true"); set_double accepts integers of integer
+ * options; set_int sets integers, booleans (0/1) and doubles. */
+FM_API fm_status fm_estimator_set_double(fm_estimator *self, const char *name,
+                                         double value);
+FM_API fm_status fm_estimator_set_int(fm_estimator *self, const char *name,
+                                      long long value);
+FM_API fm_status fm_estimator_set_string(fm_estimator *self, const char *name,
+                                         const char *value);
+/* Getters return FM_EINVAL for an unknown name or a type mismatch (get_string
+ * works for every type and writes the value as text into buf, truncated to
+ * size bytes including the terminating NUL). */
+FM_API fm_status fm_estimator_get_double(const fm_estimator *self,
+                                         const char *name, double *value);
+FM_API fm_status fm_estimator_get_int(const fm_estimator *self,
+                                      const char *name, long long *value);
+FM_API fm_status fm_estimator_get_string(const fm_estimator *self,
+                                         const char *name, char *buf,
+                                         size_t size);
+
+/* The message of the last failed call on this estimator (a setter or
+ * fm_estimate), "" when there was none. Valid until the next call. */
+FM_API const char *fm_estimator_message(const fm_estimator *self);
+
+/* ---- process ----------------------------------------------------------- */
+
+/* Estimates F from n matches x1[i] <-> x2[i] (n x 2 row-major arrays; the
+ * library copies what it needs and keeps no pointer). On FM_OK, *result is
+ * a new result the caller frees with fm_result_free(); on failure *result is
+ * NULL and fm_estimator_message() explains. Failures: FM_EINVAL (NULL
+ * pointers), FM_ETOOFEW, FM_ENONFINITE, FM_EDEGENERATE (identical or
+ * collinear points, too few distinct matches, a rank-deficient system such
+ * as noise-free coplanar points), FM_ENUMERIC, FM_ENOMEM. */
+FM_API fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
+                             const double *x2, fm_result **result);
+
+/* ---- get results -------------------------------------------------------- */
+
+/* Frees the result; NULL is a no-op. */
+FM_API void fm_result_free(fm_result *self);
+
+/* The estimate (the first solution). */
+FM_API void fm_result_get_F(const fm_result *self, double F[9]);
+/* Number of solutions, 1 to FM_MAX_SOLUTIONS (only "7point" gives more than
+ * one), and solution k (0 <= k < count; FM_EINVAL otherwise). */
+FM_API int fm_result_solution_count(const fm_result *self);
+FM_API fm_status fm_result_get_solution(const fm_result *self, int k,
+                                        double F[9]);
+/* Epipoles of the estimate: F e1 = 0 and F^T e2 = 0, homogeneous unit
+ * vectors (see fm_epipoles() for the sign rule). */
+FM_API void fm_result_get_epipoles(const fm_result *self, double e1[3],
+                                   double e2[3]);
+/* Number of matches the estimate was computed from. */
+FM_API size_t fm_result_match_count(const fm_result *self);
+/* Per-match distances of the estimate (n values into out). */
+FM_API fm_status fm_result_get_residuals(const fm_result *self,
+                                         fm_distance distance, double *out);
+/* Mean, RMS and maximum of a distance over the matches; any output pointer
+ * may be NULL. For the algebraic residual, of its absolute value. */
+FM_API fm_status fm_result_residual_stats(const fm_result *self,
+                                          fm_distance distance, double *mean,
+                                          double *rms, double *max);
+/* Condition number kappa = lambda_1 / lambda_8 of U_n^T U_n in the
+ * normalised coordinates the method worked in, Sect. 3.2.5. */
+FM_API double fm_result_condition_number(const fm_result *self);
+/* The method and normalisation that produced the result (option values). */
+FM_API const char *fm_result_method(const fm_result *self);
+FM_API const char *fm_result_normalization(const fm_result *self);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FM_ESTIMATOR_H */

@@ -1,0 +1,80 @@
+/* libfm — fm_geometry.h: epipolar geometry of a known F, and F from cameras.
+ *
+ * Convention: x2^T F x1 = 0. F is a 3x3 row-major double[9]; points are
+ * pixel coordinates, n x 2 row-major; lines are homogeneous (a, b, c) with
+ * a x + b y + c = 0.
+ */
+#ifndef FM_GEOMETRY_H
+#define FM_GEOMETRY_H
+
+#include <stddef.h>
+#include "fm_base.h"
+#include "fm_estimator.h" /* fm_distance */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Which image a set of points lies in. */
+typedef enum fm_image { FM_IMAGE_1 = 1, FM_IMAGE_2 = 2 } fm_image;
+
+/* The epipoles: e1 in image 1 (F e1 = 0) and e2 in image 2 (F^T e2 = 0), as
+ * homogeneous unit vectors with a non-negative third coordinate (when it is
+ * exactly zero — the epipole at infinity — the first non-zero coordinate is
+ * positive). For a pixel position divide by the third coordinate. Either
+ * output may be NULL. FM_EINVAL for a NULL or non-finite F, FM_EDEGENERATE
+ * when F has rank below 2 (its null space, hence the epipole, is not a
+ * point). A rank-3 F is accepted: its nearest null vectors are returned. */
+FM_API fm_status fm_epipoles(const double F[9], double e1[3], double e2[3]);
+
+/* Epipolar lines of n points lying in image `image`: for points of image 1
+ * the lines F x1 in image 2, for points of image 2 the lines F^T x2 in
+ * image 1. lines is n x 3 row-major, each scaled so that a^2 + b^2 = 1 (so
+ * that a x + b y + c is a signed distance in pixels); a line that is not
+ * defined (a point at an epipole) is written as (0, 0, 0). */
+FM_API fm_status fm_epipolar_lines(const double F[9], fm_image image,
+                                   size_t n, const double *points,
+                                   double *lines);
+
+/* Signed distance of point (x, y) to line l = (a, b, c), Sect. 2.1:
+ * (a x + b y + c) / sqrt(a^2 + b^2). NaN when a = b = 0. */
+FM_API double fm_point_line_distance(const double l[3], const double p[2]);
+
+/* Per-match distances (see fm_distance) of n matches under F into d[n].
+ * The symmetric and Sampson distances are in pixels; the algebraic residual
+ * uses F scaled to unit Frobenius norm. A match lying at an epipole (where
+ * its epipolar line is undefined) gets 0. */
+FM_API fm_status fm_distances(const double F[9], fm_distance distance,
+                              size_t n, const double *x1, const double *x2,
+                              double *d);
+
+/* The singular matrix closest to A in Frobenius norm (Appendix B): with
+ * A = U diag(s1, s2, s3) V^T, out = U diag(s1, s2, 0) V^T. out may be A. */
+FM_API fm_status fm_closest_singular(const double A[9], double out[9]);
+
+/* F of two cameras with 3x4 row-major projection matrices P1, P2, by the
+ * general formula of eqs. (6)-(7): F = [P2 c1]_x P2 P1^+, c1 the null vector
+ * of P1 (its centre) and P1^+ its pseudo-inverse. Valid for perspective and
+ * affine cameras. FM_EDEGENERATE when a P has rank below 3 or both centres
+ * coincide (F = 0). Output normalised as fm_estimate's. */
+FM_API fm_status fm_from_projections(const double P1[12], const double P2[12],
+                                     double F[9]);
+
+/* F of two pinhole cameras with intrinsics K1, K2 (3x3, upper triangular,
+ * invertible) whose coordinates are related by X2 = R X1 + t, eq. (1) in
+ * libfm's convention: F = K2^-T [t]_x R K1^-1. FM_EDEGENERATE when t = 0
+ * (pure rotation: F undefined) or a K is singular. Output normalised as
+ * fm_estimate's. */
+FM_API fm_status fm_from_motion(const double K1[9], const double K2[9],
+                                const double R[9], const double t[3],
+                                double F[9]);
+
+/* Scales F to unit Frobenius norm with the sign rule of fm_estimate (entry
+ * of largest magnitude positive). FM_EDEGENERATE for F = 0. */
+FM_API fm_status fm_normalize_F(const double F[9], double out[9]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FM_GEOMETRY_H */

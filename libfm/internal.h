@@ -1,0 +1,265 @@
+/* libfm — internal.h: declarations shared by the library's sources (and the
+ * tests), never installed. Internal functions are prefixed fmi_. */
+#ifndef FM_INTERNAL_H
+#define FM_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "fmatrix.h"
+
+/* Room for a detailed message kept on an object that failed. */
+#define FMI_MESSAGE_SIZE 256
+
+/* printf into a message buffer (never overflows, always terminated). */
+void fmi_message_set(char msg[FMI_MESSAGE_SIZE], const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* ---- options (options.c, options_table.c) ------------------------------- */
+
+typedef struct fmi_option_def {
+  const char *name;
+  fm_option_type type;
+  const char *default_text; /* parsed at run time: one source of truth */
+  const char *values_text;  /* "a|b|c" for a choice, "[lo, hi]" for ranges */
+  const char *doc;
+} fmi_option_def;
+
+/* A stored value: `real` for doubles, `integer` for ints, booleans and the
+ * index of a choice. */
+typedef struct fmi_option_value {
+  double real;
+  long long integer;
+} fmi_option_value;
+
+/* Order of the estimator's options in its table. */
+enum {
+  FMI_EST_METHOD,
+  FMI_EST_NORMALIZATION,
+  FMI_EST_ENFORCE_RANK2,
+  FMI_EST_RANK_TOLERANCE,
+  FMI_EST_SEED,
+  FMI_EST_COUNT
+};
+/* Choices of "method", in table order. */
+enum { FMI_METHOD_7POINT, FMI_METHOD_8POINT, FMI_METHOD_8POINT_FIXED,
+       FMI_METHOD_RANK2 };
+/* Choices of "normalization", in table order. */
+enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE };
+
+/* Order of the synthetic scene's options in its table. */
+enum {
+  FMI_SYN_N,
+  FMI_SYN_SIGMA,
+  FMI_SYN_OUTLIERS,
+  FMI_SYN_SEED,
+  FMI_SYN_WIDTH,
+  FMI_SYN_HEIGHT,
+  FMI_SYN_FOCAL,
+  FMI_SYN_BASELINE_X,
+  FMI_SYN_BASELINE_Y,
+  FMI_SYN_BASELINE_Z,
+  FMI_SYN_PAN,
+  FMI_SYN_TILT,
+  FMI_SYN_ROLL,
+  FMI_SYN_DEPTH_MIN,
+  FMI_SYN_DEPTH_MAX,
+  FMI_SYN_COUNT
+};
+
+/* The definitions of a table; NULL (and *count = 0) for an unknown one. */
+const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count);
+/* The name of choice number k of a choice option ("" when out of range). */
+const char *fmi_option_choice_name(const fmi_option_def *def, long long k,
+                                   char *buf, size_t size);
+
+void fmi_options_reset(fm_option_table table, fmi_option_value *values);
+fm_status fmi_options_set_text(fm_option_table table, fmi_option_value *values,
+                               const char *name, const char *text,
+                               char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_options_set_double(fm_option_table table,
+                                 fmi_option_value *values, const char *name,
+                                 double value, char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_options_set_int(fm_option_table table, fmi_option_value *values,
+                              const char *name, long long value,
+                              char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_options_get_double(fm_option_table table,
+                                 const fmi_option_value *values,
+                                 const char *name, double *value,
+                                 char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_options_get_int(fm_option_table table,
+                              const fmi_option_value *values, const char *name,
+                              long long *value, char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_options_get_text(fm_option_table table,
+                               const fmi_option_value *values,
+                               const char *name, char *buf, size_t size,
+                               char msg[FMI_MESSAGE_SIZE]);
+
+/* ---- the objects (estimator.c, result.c) -------------------------------- */
+
+struct fm_estimator {
+  fmi_option_value options[FMI_EST_COUNT];
+  char message[FMI_MESSAGE_SIZE];
+};
+
+struct fm_result {
+  int method;        /* FMI_METHOD_* */
+  int normalization; /* FMI_NORM_* */
+  char method_name[32], normalization_name[32];
+  size_t n;
+  int count;                       /* solutions, 1..FM_MAX_SOLUTIONS */
+  double F[FM_MAX_SOLUTIONS][9];   /* F[0] is the estimate */
+  double e1[3], e2[3];
+  double kappa;
+  double *residuals; /* 3 n values: algebraic, symmetric, Sampson of F[0] */
+};
+
+/* The six option setters and getters of an object type that has members
+ * `options` (fmi_option_value[]) and `message` (char[FMI_MESSAGE_SIZE]),
+ * written once for fm_estimator and fm_synth. A NULL object gives
+ * FM_EINVAL; a setter clears the message on success and explains a failure
+ * in it. */
+#define FMI_DEFINE_OPTION_ACCESSORS(prefix, type, table)                      \
+  fm_status prefix##_set_double(type *self, const char *name, double value)  \
+  {                                                                          \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    self->message[0] = '\0';                                                 \
+    return fmi_options_set_double(table, self->options, name, value,         \
+                                  self->message);                            \
+  }                                                                          \
+  fm_status prefix##_set_int(type *self, const char *name, long long value)  \
+  {                                                                          \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    self->message[0] = '\0';                                                 \
+    return fmi_options_set_int(table, self->options, name, value,            \
+                               self->message);                               \
+  }                                                                          \
+  fm_status prefix##_set_string(type *self, const char *name,                \
+                                const char *value)                           \
+  {                                                                          \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    self->message[0] = '\0';                                                 \
+    return fmi_options_set_text(table, self->options, name, value,           \
+                                self->message);                              \
+  }                                                                          \
+  fm_status prefix##_get_double(const type *self, const char *name,          \
+                                double *value)                               \
+  {                                                                          \
+    char msg[FMI_MESSAGE_SIZE];                                              \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    return fmi_options_get_double(table, self->options, name, value, msg);   \
+  }                                                                          \
+  fm_status prefix##_get_int(const type *self, const char *name,             \
+                             long long *value)                               \
+  {                                                                          \
+    char msg[FMI_MESSAGE_SIZE];                                              \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    return fmi_options_get_int(table, self->options, name, value, msg);      \
+  }                                                                          \
+  fm_status prefix##_get_string(const type *self, const char *name,          \
+                                char *buf, size_t size)                      \
+  {                                                                          \
+    char msg[FMI_MESSAGE_SIZE];                                              \
+    if (!self)                                                               \
+      return FM_EINVAL;                                                      \
+    return fmi_options_get_text(table, self->options, name, buf, size, msg); \
+  }
+
+/* ---- small dense linear algebra (linalg.c) ------------------------------- */
+
+double fmi_det3(const double A[9]);
+void fmi_mul3(const double A[9], const double B[9], double C[9]);
+void fmi_transpose3(const double A[9], double At[9]);
+void fmi_mul3v(const double A[9], const double v[3], double out[3]);
+/* Inverse of a 3x3 matrix; FM_EDEGENERATE when it is singular. */
+fm_status fmi_inverse3(const double A[9], double Ainv[9]);
+void fmi_skew(const double v[3], double S[9]); /* S x = v cross x */
+/* SVD of a 3x3 row-major A = U diag(s) Vt, s non-increasing. */
+fm_status fmi_svd3(const double A[9], double U[9], double s[3], double Vt[9]);
+/* Singular values s[9] and right singular vectors of a 9x9 column-major
+ * matrix: row k of Vt (Vt[k + 9 j], j = 0..8) goes with s[k]. */
+fm_status fmi_svd9(const double A[81], double s[9], double Vt[81]);
+/* Least squares min ||A x - B|| for a column-major m x k matrix A (m >= k)
+ * and nrhs right-hand sides B (m x nrhs, overwritten: the solution is in its
+ * first k rows). Sets *rank with relative tolerance rcond. */
+fm_status fmi_lstsq(int m, int k, int nrhs, double *A, double *B,
+                    double rcond, int *rank);
+
+/* ---- normalisation of image coordinates (normalize.c), Sect. 3.2.5 ------ */
+
+/* T maps pixels to normalised coordinates; xn receives T x (n x 2). */
+fm_status fmi_normalize_points(int kind, size_t n, const double *x,
+                               double T[9], double *xn);
+/* Standard deviations of n points along their major and minor principal
+ * axes: both zero when the points coincide, the minor one zero when they
+ * are collinear. */
+void fmi_points_spread(size_t n, const double *x, double *spread_major,
+                       double *spread_minor);
+
+/* ---- design matrix and linear methods (linear.c) ------------------------- */
+
+/* Builds U_n for n matches (row i = u_i of eq. (8) in our convention,
+ * u_i^T f = x2^T F x1 with f = F row-major) and reduces it by Householder QR
+ * to the 9x9 upper-triangular R with ||U_n f|| = ||R f|| for every f.
+ * R is column-major. */
+fm_status fmi_design_reduce(size_t n, const double *x1, const double *x2,
+                            double R[81]);
+/* Eigen analysis, Sect. 3.2.2: f = the right singular vector of the
+ * smallest singular value (row 8 of Vt). */
+void fmi_eight_point(const double Vt[81], double F[9]);
+/* ||R f|| = ||U_n f|| for the reduced design matrix R. */
+double fmi_residual_norm(const double R[81], const double f[9]);
+/* Fixed coefficient, Sect. 3.2.1. */
+fm_status fmi_eight_point_fixed(const double R[81], double rcond, double F[9]);
+
+/* ---- cubic equations (polynomial.c) -------------------------------------- */
+
+/* Real roots (lambda_k, mu_k) up to scale of the homogeneous cubic
+ * c[3] l^3 + c[2] l^2 m + c[1] l m^2 + c[0] m^3 = 0. Returns the number of
+ * roots (1 to 3), or 0 when all coefficients vanish (every ratio is a
+ * root). */
+int fmi_homogeneous_cubic_roots(const double c[4], double lambda[3],
+                                double mu[3]);
+/* Coefficients c of det(l A + m B) as above. */
+void fmi_det_pencil(const double A[9], const double B[9], double c[4]);
+
+/* ---- rank-2 methods (sevenpoint.c, rank2.c) ------------------------------ */
+
+/* Sect. 3.1: the 1 to 3 singular F in the pencil spanned by the two last
+ * right singular vectors. Returns the count, or 0 when the pencil is
+ * entirely singular (degenerate). */
+int fmi_seven_point(const double Vt[81], double F[FM_MAX_SOLUTIONS][9]);
+/* Sect. 3.3: F with det F = 0 minimising ||R f||, ||f|| = 1. */
+fm_status fmi_rank2_analytic(const double R[81], double rcond, double F[9]);
+
+/* ---- geometry helpers (geometry.c) --------------------------------------- */
+
+/* Sampson and symmetric epipolar distance of one match under F. */
+double fmi_sampson(const double F[9], const double x1[2], const double x2[2]);
+double fmi_symmetric(const double F[9], const double x1[2], const double x2[2]);
+double fmi_algebraic(const double F[9], const double x1[2], const double x2[2]);
+int fmi_all_finite(size_t count, const double *v);
+
+/* ---- counter-based random numbers (rng.c) -------------------------------- */
+
+/* The k-th number of stream `stream` under `seed` is a fixed function of
+ * (seed, stream, k): streams never share state, so results do not depend on
+ * the order or the thread in which streams are consumed. */
+typedef struct fmi_rng {
+  uint64_t key;
+  uint64_t counter;
+} fmi_rng;
+
+void fmi_rng_init(fmi_rng *rng, uint64_t seed, uint64_t stream);
+uint64_t fmi_rng_next(fmi_rng *rng);
+double fmi_rng_uniform(fmi_rng *rng);  /* in [0, 1), 53 random bits */
+double fmi_rng_gaussian(fmi_rng *rng); /* standard normal */
+
+#endif /* FM_INTERNAL_H */

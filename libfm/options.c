@@ -1,0 +1,350 @@
+/* Options by name: parsing, checking, storing and listing values of the
+ * tables in options_table.c. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/* ---- listing ------------------------------------------------------------ */
+
+static const fmi_option_def *option_at(fm_option_table table, size_t index)
+{
+  size_t count;
+  const fmi_option_def *defs = fmi_options_table(table, &count);
+  return (defs && index < count) ? &defs[index] : NULL;
+}
+
+size_t fm_options_count(fm_option_table table)
+{
+  size_t count;
+  fmi_options_table(table, &count);
+  return count;
+}
+
+int fm_options_find(fm_option_table table, const char *name)
+{
+  size_t count, i;
+  const fmi_option_def *defs = fmi_options_table(table, &count);
+  if (!name)
+    return -1;
+  for (i = 0; i < count; i++)
+    if (strcmp(defs[i].name, name) == 0)
+      return (int)i;
+  return -1;
+}
+
+const char *fm_options_name(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  return def ? def->name : NULL;
+}
+
+fm_option_type fm_options_type(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  return def ? def->type : (fm_option_type)-1;
+}
+
+const char *fm_options_doc(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  return def ? def->doc : NULL;
+}
+
+const char *fm_options_default(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  return def ? def->default_text : NULL;
+}
+
+const char *fm_options_values(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  return def ? def->values_text : NULL;
+}
+
+/* ---- parsing -------------------------------------------------------------- */
+
+/* Index of `text` among the '|'-separated names of a choice, or -1. */
+static long long choice_index(const fmi_option_def *def, const char *text)
+{
+  const char *p = def->values_text;
+  size_t len = strlen(text);
+  long long k = 0;
+  while (*p) {
+    const char *bar = strchr(p, '|');
+    size_t n = bar ? (size_t)(bar - p) : strlen(p);
+    if (n == len && strncmp(p, text, n) == 0)
+      return k;
+    if (!bar)
+      break;
+    p = bar + 1;
+    k++;
+  }
+  return -1;
+}
+
+const char *fmi_option_choice_name(const fmi_option_def *def, long long k,
+                                   char *buf, size_t size)
+{
+  const char *p = def->values_text;
+  long long i;
+  size_t n;
+  for (i = 0; i < k && p; i++) {
+    p = strchr(p, '|');
+    if (p)
+      p++;
+  }
+  if (!p || size == 0)
+    return "";
+  n = strcspn(p, "|");
+  if (n >= size)
+    n = size - 1;
+  memcpy(buf, p, n);
+  buf[n] = '\0';
+  return buf;
+}
+
+/* The bounds written as "[lo, hi]" in the table. */
+static void range_of(const fmi_option_def *def, double *lo, double *hi)
+{
+  if (sscanf(def->values_text, "[%lf, %lf]", lo, hi) != 2) {
+    *lo = -HUGE_VAL;
+    *hi = HUGE_VAL;
+  }
+}
+
+static int parse_double(const char *text, double *value)
+{
+  char *end;
+  errno = 0;
+  *value = strtod(text, &end);
+  return end != text && *end == '\0' && errno == 0 && isfinite(*value);
+}
+
+static int parse_bool(const char *text, long long *value)
+{
+  static const char *const yes[] = {"true", "1", "yes", "on"};
+  static const char *const no[] = {"false", "0", "no", "off"};
+  size_t i;
+  for (i = 0; i < sizeof yes / sizeof *yes; i++) {
+    if (strcmp(text, yes[i]) == 0) { *value = 1; return 1; }
+    if (strcmp(text, no[i]) == 0) { *value = 0; return 1; }
+  }
+  return 0;
+}
+
+/* ---- checking and storing ---------------------------------------------------- */
+
+static const fmi_option_def *lookup(fm_option_table table, const char *name,
+                                    size_t *index, char msg[FMI_MESSAGE_SIZE])
+{
+  int k = fm_options_find(table, name);
+  if (k < 0) {
+    fmi_message_set(msg, "unknown option '%s'", name ? name : "(null)");
+    return NULL;
+  }
+  *index = (size_t)k;
+  return option_at(table, (size_t)k);
+}
+
+/* Stores a numeric value into an option of type double, int or bool after
+ * checking its range (and integrality for integers). */
+static fm_status store_number(const fmi_option_def *def, fmi_option_value *v,
+                              double value, char msg[FMI_MESSAGE_SIZE])
+{
+  double lo, hi;
+  if (!isfinite(value)) {
+    fmi_message_set(msg, "option '%s' must be finite", def->name);
+    return FM_EINVAL;
+  }
+  switch (def->type) {
+  case FM_OPTION_DOUBLE:
+    range_of(def, &lo, &hi);
+    if (value < lo || value > hi) {
+      fmi_message_set(msg, "option '%s' = %g is outside %s", def->name, value,
+                      def->values_text);
+      return FM_EINVAL;
+    }
+    v->real = value;
+    return FM_OK;
+  case FM_OPTION_INT:
+    range_of(def, &lo, &hi);
+    if (value != floor(value) || value < lo || value > hi) {
+      fmi_message_set(msg, "option '%s' needs an integer in %s, not %.17g",
+                      def->name, def->values_text, value);
+      return FM_EINVAL;
+    }
+    v->integer = (long long)value;
+    return FM_OK;
+  case FM_OPTION_BOOL:
+    if (value != 0 && value != 1) {
+      fmi_message_set(msg, "option '%s' is a boolean: 0 or 1, not %g",
+                      def->name, value);
+      return FM_EINVAL;
+    }
+    v->integer = (long long)value;
+    return FM_OK;
+  case FM_OPTION_CHOICE:
+    break;
+  }
+  fmi_message_set(msg, "option '%s' takes one of %s, not a number", def->name,
+                  def->values_text);
+  return FM_EINVAL;
+}
+
+void fmi_options_reset(fm_option_table table, fmi_option_value *values)
+{
+  size_t count, i;
+  const fmi_option_def *defs = fmi_options_table(table, &count);
+  char msg[FMI_MESSAGE_SIZE];
+  for (i = 0; i < count; i++) {
+    values[i].real = 0;
+    values[i].integer = 0;
+    /* The defaults are checked by the tests, so this cannot fail. */
+    (void)fmi_options_set_text(table, values, defs[i].name,
+                               defs[i].default_text, msg);
+  }
+}
+
+fm_status fmi_options_set_text(fm_option_table table, fmi_option_value *values,
+                               const char *name, const char *text,
+                               char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  double number;
+  long long k;
+  if (!def)
+    return FM_EINVAL;
+  if (!text) {
+    fmi_message_set(msg, "option '%s': no value", def->name);
+    return FM_EINVAL;
+  }
+  switch (def->type) {
+  case FM_OPTION_CHOICE:
+    k = choice_index(def, text);
+    if (k < 0) {
+      fmi_message_set(msg, "option '%s' takes one of %s, not '%s'", def->name,
+                      def->values_text, text);
+      return FM_EINVAL;
+    }
+    values[index].integer = k;
+    return FM_OK;
+  case FM_OPTION_BOOL:
+    if (!parse_bool(text, &k)) {
+      fmi_message_set(msg, "option '%s' takes true or false, not '%s'",
+                      def->name, text);
+      return FM_EINVAL;
+    }
+    values[index].integer = k;
+    return FM_OK;
+  case FM_OPTION_DOUBLE:
+  case FM_OPTION_INT:
+    if (!parse_double(text, &number)) {
+      fmi_message_set(msg, "option '%s' takes a number in %s, not '%s'",
+                      def->name, def->values_text, text);
+      return FM_EINVAL;
+    }
+    return store_number(def, &values[index], number, msg);
+  }
+  return FM_EINVAL;
+}
+
+fm_status fmi_options_set_double(fm_option_table table,
+                                 fmi_option_value *values, const char *name,
+                                 double value, char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  return def ? store_number(def, &values[index], value, msg) : FM_EINVAL;
+}
+
+fm_status fmi_options_set_int(fm_option_table table, fmi_option_value *values,
+                              const char *name, long long value,
+                              char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  if (!def)
+    return FM_EINVAL;
+  if (def->type == FM_OPTION_INT) {
+    /* Avoid the round trip through double for large integers. */
+    double lo, hi;
+    range_of(def, &lo, &hi);
+    if ((double)value < lo || (double)value > hi) {
+      fmi_message_set(msg, "option '%s' = %lld is outside %s", def->name,
+                      value, def->values_text);
+      return FM_EINVAL;
+    }
+    values[index].integer = value;
+    return FM_OK;
+  }
+  return store_number(def, &values[index], (double)value, msg);
+}
+
+fm_status fmi_options_get_double(fm_option_table table,
+                                 const fmi_option_value *values,
+                                 const char *name, double *value,
+                                 char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  if (!def || !value)
+    return FM_EINVAL;
+  if (def->type == FM_OPTION_CHOICE) {
+    fmi_message_set(msg, "option '%s' is a choice: use get_string", name);
+    return FM_EINVAL;
+  }
+  *value = def->type == FM_OPTION_DOUBLE ? values[index].real
+                                         : (double)values[index].integer;
+  return FM_OK;
+}
+
+fm_status fmi_options_get_int(fm_option_table table,
+                              const fmi_option_value *values, const char *name,
+                              long long *value, char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  if (!def || !value)
+    return FM_EINVAL;
+  if (def->type != FM_OPTION_INT && def->type != FM_OPTION_BOOL) {
+    fmi_message_set(msg, "option '%s' is not an integer", name);
+    return FM_EINVAL;
+  }
+  *value = values[index].integer;
+  return FM_OK;
+}
+
+fm_status fmi_options_get_text(fm_option_table table,
+                               const fmi_option_value *values,
+                               const char *name, char *buf, size_t size,
+                               char msg[FMI_MESSAGE_SIZE])
+{
+  size_t index;
+  const fmi_option_def *def = lookup(table, name, &index, msg);
+  if (!def || !buf || size == 0)
+    return FM_EINVAL;
+  switch (def->type) {
+  case FM_OPTION_CHOICE:
+    fmi_option_choice_name(def, values[index].integer, buf, size);
+    break;
+  case FM_OPTION_BOOL:
+    snprintf(buf, size, "%s", values[index].integer ? "true" : "false");
+    break;
+  case FM_OPTION_INT:
+    snprintf(buf, size, "%lld", values[index].integer);
+    break;
+  case FM_OPTION_DOUBLE:
+    /* The shortest of %.15g and %.17g that reads back exactly. */
+    snprintf(buf, size, "%.15g", values[index].real);
+    if (strtod(buf, NULL) != values[index].real)
+      snprintf(buf, size, "%.17g", values[index].real);
+    break;
+  }
+  return FM_OK;
+}

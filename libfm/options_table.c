@@ -1,0 +1,83 @@
+/* The options tables: every tunable of libfm, written once. The C setters,
+ * the CLI flags, the Octave name/value pairs, the help texts and the man
+ * pages all take their names, defaults and ranges from here. */
+#include "internal.h"
+
+/* 2^53 - 1: every seed up to it is exactly representable as a double, so
+ * the Octave and CLI front ends can pass any seed unchanged. */
+#define FMI_SEED_RANGE "[0, 9007199254740991]"
+
+static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
+  [FMI_EST_METHOD] = {
+    "method", FM_OPTION_CHOICE, "8point",
+    "7point|8point|8point-fixed|rank2",
+    "estimation method: 7-point (Sect. 3.1), eigen 8-point (3.2.2), "
+    "fixed-coefficient 8-point (3.2.1), analytic rank-2 (3.3)"},
+  [FMI_EST_NORMALIZATION] = {
+    "normalization", FM_OPTION_CHOICE, "isotropic", "none|isotropic|affine",
+    "coordinate normalisation before solving (Sect. 3.2.5): none, Hartley's "
+    "isotropic scaling, or affine to unit principal moments"},
+  [FMI_EST_ENFORCE_RANK2] = {
+    "enforce-rank2", FM_OPTION_BOOL, "true", "true|false",
+    "replace the linear 8-point solution by the closest rank-2 matrix "
+    "(Sect. 3.2.3); false returns the raw least-squares F"},
+  [FMI_EST_RANK_TOLERANCE] = {
+    "rank-tolerance", FM_OPTION_DOUBLE, "1e-10", "[0, 0.1]",
+    "relative singular value of the normalised U_n below which the linear "
+    "system is rank deficient and the data degenerate (Sect. 5.2)"},
+  [FMI_EST_SEED] = {
+    "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
+    "seed of the random streams of randomised methods; the linear methods "
+    "are deterministic"},
+};
+
+static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
+  [FMI_SYN_N] = {"n", FM_OPTION_INT, "100", "[1, 100000000]",
+                 "number of matches"},
+  [FMI_SYN_SIGMA] = {"sigma", FM_OPTION_DOUBLE, "0", "[0, 1e6]",
+                     "standard deviation of the Gaussian noise added to each "
+                     "coordinate, pixels"},
+  [FMI_SYN_OUTLIERS] = {"outliers", FM_OPTION_DOUBLE, "0", "[0, 1]",
+                        "fraction of matches whose image-2 point is replaced "
+                        "by a uniformly random pixel"},
+  [FMI_SYN_SEED] = {"seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
+                    "seed of the scene's random streams"},
+  [FMI_SYN_WIDTH] = {"width", FM_OPTION_INT, "640", "[1, 1000000]",
+                     "image width, pixels (both images)"},
+  [FMI_SYN_HEIGHT] = {"height", FM_OPTION_INT, "480", "[1, 1000000]",
+                      "image height, pixels (both images)"},
+  [FMI_SYN_FOCAL] = {"focal", FM_OPTION_DOUBLE, "800", "[1e-6, 1e9]",
+                     "focal length of both cameras, pixels (principal point "
+                     "at the image centre)"},
+  [FMI_SYN_BASELINE_X] = {"baseline-x", FM_OPTION_DOUBLE, "1", "[-1e9, 1e9]",
+                          "X of camera 2's centre in camera 1's frame"},
+  [FMI_SYN_BASELINE_Y] = {"baseline-y", FM_OPTION_DOUBLE, "0.1", "[-1e9, 1e9]",
+                          "Y of camera 2's centre in camera 1's frame"},
+  [FMI_SYN_BASELINE_Z] = {"baseline-z", FM_OPTION_DOUBLE, "0.2", "[-1e9, 1e9]",
+                          "Z of camera 2's centre in camera 1's frame"},
+  [FMI_SYN_PAN] = {"pan", FM_OPTION_DOUBLE, "-8", "[-180, 180]",
+                   "rotation of camera 2 about its Y axis, degrees (positive "
+                   "turns it towards +X)"},
+  [FMI_SYN_TILT] = {"tilt", FM_OPTION_DOUBLE, "2", "[-180, 180]",
+                    "rotation of camera 2 about its X axis, degrees"},
+  [FMI_SYN_ROLL] = {"roll", FM_OPTION_DOUBLE, "3", "[-180, 180]",
+                    "rotation of camera 2 about its optical axis, degrees"},
+  [FMI_SYN_DEPTH_MIN] = {"depth-min", FM_OPTION_DOUBLE, "4", "[1e-9, 1e9]",
+                         "nearest depth of the scene points from camera 1"},
+  [FMI_SYN_DEPTH_MAX] = {"depth-max", FM_OPTION_DOUBLE, "8", "[1e-9, 1e9]",
+                         "farthest depth of the scene points from camera 1"},
+};
+
+const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count)
+{
+  switch (table) {
+  case FM_TABLE_ESTIMATOR:
+    *count = FMI_EST_COUNT;
+    return estimator_options;
+  case FM_TABLE_SYNTH:
+    *count = FMI_SYN_COUNT;
+    return synth_options;
+  }
+  *count = 0;
+  return NULL;
+}

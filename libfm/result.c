@@ -1,0 +1,99 @@
+/* Reading a result. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+void fm_result_free(fm_result *self)
+{
+  if (!self)
+    return;
+  free(self->residuals);
+  free(self);
+}
+
+void fm_result_get_F(const fm_result *self, double F[9])
+{
+  memcpy(F, self->F[0], 9 * sizeof *F);
+}
+
+int fm_result_solution_count(const fm_result *self) { return self->count; }
+
+fm_status fm_result_get_solution(const fm_result *self, int k, double F[9])
+{
+  if (!self || !F || k < 0 || k >= self->count)
+    return FM_EINVAL;
+  memcpy(F, self->F[k], 9 * sizeof *F);
+  return FM_OK;
+}
+
+void fm_result_get_epipoles(const fm_result *self, double e1[3], double e2[3])
+{
+  if (e1)
+    memcpy(e1, self->e1, 3 * sizeof *e1);
+  if (e2)
+    memcpy(e2, self->e2, 3 * sizeof *e2);
+}
+
+size_t fm_result_match_count(const fm_result *self) { return self->n; }
+
+static const double *residuals_of(const fm_result *self, fm_distance d)
+{
+  switch (d) {
+  case FM_DISTANCE_ALGEBRAIC: return self->residuals;
+  case FM_DISTANCE_SYMMETRIC: return self->residuals + self->n;
+  case FM_DISTANCE_SAMPSON: return self->residuals + 2 * self->n;
+  }
+  return NULL;
+}
+
+fm_status fm_result_get_residuals(const fm_result *self, fm_distance distance,
+                                  double *out)
+{
+  const double *d;
+  if (!self || !out || !(d = residuals_of(self, distance)))
+    return FM_EINVAL;
+  memcpy(out, d, self->n * sizeof *out);
+  return FM_OK;
+}
+
+fm_status fm_result_residual_stats(const fm_result *self,
+                                   fm_distance distance, double *mean,
+                                   double *rms, double *max)
+{
+  const double *d;
+  double sum = 0, sum2 = 0, big = 0;
+  size_t i;
+  if (!self || !(d = residuals_of(self, distance)))
+    return FM_EINVAL;
+  for (i = 0; i < self->n; i++) {
+    double a = fabs(d[i]);
+    sum += a;
+    sum2 += a * a;
+    if (a > big)
+      big = a;
+  }
+  if (mean)
+    *mean = self->n ? sum / (double)self->n : 0;
+  if (rms)
+    *rms = self->n ? sqrt(sum2 / (double)self->n) : 0;
+  if (max)
+    *max = big;
+  return FM_OK;
+}
+
+double fm_result_condition_number(const fm_result *self)
+{
+  return self->kappa;
+}
+
+const char *fm_result_method(const fm_result *self)
+{
+  return self->method_name;
+}
+
+const char *fm_result_normalization(const fm_result *self)
+{
+  return self->normalization_name;
+}

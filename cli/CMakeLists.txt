@@ -1,1 +1,9 @@
+add_library(fm_cli_common STATIC cli_common.c)
+target_link_libraries(fm_cli_common PUBLIC fmatrix PRIVATE fm_warnings)
 
+foreach(tool fmatrix fmsynth)
+  add_executable(${tool}_tool ${tool}.c)
+  set_target_properties(${tool}_tool PROPERTIES OUTPUT_NAME ${tool})
+  target_link_libraries(${tool}_tool PRIVATE fm_cli_common fmatrix fm_warnings)
+  install(TARGETS ${tool}_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

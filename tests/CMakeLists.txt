@@ -1,1 +1,25 @@
+# C unit tests: each program links the static library (so that it may use
+# internals) and exits non-zero on a failed check.
+set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
+    test_cubic test_synth test_noise test_threads)
+add_library(fm_test_support STATIC scenes.c)
+target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
 
+foreach(t ${FM_C_TESTS})
+  add_executable(${t} ${t}.c)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/libfm)
+  target_link_libraries(${t} PRIVATE fm_test_support fmatrix_static
+                                     fm_warnings)
+  add_test(NAME ${t} COMMAND ${t})
+endforeach()
+
+find_package(Threads REQUIRED)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
+
+# Real data from the shared folder beside the checkout; skipped without it.
+set(FM_TEST_DATA "${PROJECT_SOURCE_DIR}/../shared/data/kusvod2" CACHE PATH
+    "Folder of the kusvod2 correspondence sets (tests skip without it)")
+add_executable(test_realdata test_realdata.c)
+target_link_libraries(test_realdata PRIVATE fmatrix fm_warnings)
+add_test(NAME test_realdata COMMAND test_realdata ${FM_TEST_DATA})
+set_tests_properties(test_realdata PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,0 +1,249 @@
+/* Helpers shared by the command-line tools. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_common.h"
+
+void cli_error(const char *prog, const char *fmt, ...)
+{
+  va_list args;
+  fprintf(stderr, "%s: error: ", prog);
+  va_start(args, fmt);
+  vfprintf(stderr, fmt, args);
+  va_end(args);
+  fputc('\n', stderr);
+}
+
+/* ---- reading matches ------------------------------------------------------ */
+
+/* Reads one line of any length into *buf (grown as needed). Returns 0 at end
+ * of file, -1 when out of memory. */
+static int read_line(FILE *f, char **buf, size_t *cap)
+{
+  size_t len = 0;
+  if (!*buf) {
+    *cap = 256;
+    if (!(*buf = malloc(*cap)))
+      return -1;
+  }
+  for (;;) {
+    if (!fgets(*buf + len, (int)(*cap - len), f))
+      return len > 0;
+    len += strlen(*buf + len);
+    if (len > 0 && (*buf)[len - 1] == '\n')
+      return 1;
+    if (len + 1 >= *cap) {
+      char *bigger = realloc(*buf, 2 * *cap);
+      if (!bigger)
+        return -1;
+      *buf = bigger;
+      *cap *= 2;
+    }
+  }
+}
+
+static int append_match(cli_matches *m, size_t *cap, const double v[4])
+{
+  if (m->n == *cap) {
+    size_t bigger = *cap ? 2 * *cap : 64;
+    double *a = realloc(m->x1, 2 * bigger * sizeof *a);
+    double *b;
+    if (!a)
+      return 0;
+    m->x1 = a;
+    if (!(b = realloc(m->x2, 2 * bigger * sizeof *b)))
+      return 0;
+    m->x2 = b;
+    *cap = bigger;
+  }
+  m->x1[2 * m->n] = v[0];
+  m->x1[2 * m->n + 1] = v[1];
+  m->x2[2 * m->n] = v[2];
+  m->x2[2 * m->n + 1] = v[3];
+  m->n++;
+  return 1;
+}
+
+/* Parses "x1 y1 x2 y2 [# comment]". Returns 1 for a match, 0 for a blank or
+ * comment line, -1 with *what set for a malformed one. */
+static int parse_match_line(char *line, double v[4], const char **what)
+{
+  char *p = line, *end;
+  int k;
+  char *hash = strchr(line, '#');
+  if (hash)
+    *hash = '\0';
+  p += strspn(p, " \t\r\n");
+  if (*p == '\0')
+    return 0;
+  for (k = 0; k < 4; k++) {
+    errno = 0;
+    v[k] = strtod(p, &end);
+    if (end == p) {
+      *what = k == 0 ? "expected four numbers 'x1 y1 x2 y2'"
+                     : "expected four numbers 'x1 y1 x2 y2', found fewer";
+      return -1;
+    }
+    if (!isfinite(v[k])) {
+      *what = "coordinate is NaN or infinite";
+      return -1;
+    }
+    if (*end != '\0' && !strchr(" \t\r\n", *end)) {
+      *what = "malformed number";
+      return -1;
+    }
+    p = end;
+  }
+  p += strspn(p, " \t\r\n");
+  if (*p != '\0') {
+    *what = "more than four values on the line";
+    return -1;
+  }
+  return 1;
+}
+
+int cli_read_matches(const char *prog, const char *path, cli_matches *out)
+{
+  int from_stdin = !path || strcmp(path, "-") == 0;
+  const char *name = from_stdin ? "<stdin>" : path;
+  FILE *f = from_stdin ? stdin : fopen(path, "r");
+  char *line = NULL;
+  size_t cap = 0, match_cap = 0, lineno = 0;
+  int ok = 1, got;
+  out->n = 0;
+  out->x1 = out->x2 = NULL;
+  if (!f) {
+    cli_error(prog, "%s: cannot open: %s", name, strerror(errno));
+    return 0;
+  }
+  while (ok && (got = read_line(f, &line, &cap)) != 0) {
+    double v[4];
+    const char *what = NULL;
+    int kind;
+    lineno++;
+    if (got < 0) {
+      cli_error(prog, "%s:%zu: out of memory", name, lineno);
+      ok = 0;
+      break;
+    }
+    kind = parse_match_line(line, v, &what);
+    if (kind < 0) {
+      cli_error(prog, "%s:%zu: %s", name, lineno, what);
+      ok = 0;
+    } else if (kind > 0 && !append_match(out, &match_cap, v)) {
+      cli_error(prog, "%s:%zu: out of memory", name, lineno);
+      ok = 0;
+    }
+  }
+  if (ok && ferror(f)) {
+    cli_error(prog, "%s: read error", name);
+    ok = 0;
+  }
+  free(line);
+  if (!from_stdin)
+    fclose(f);
+  if (!ok)
+    cli_matches_free(out);
+  return ok;
+}
+
+void cli_matches_free(cli_matches *m)
+{
+  free(m->x1);
+  free(m->x2);
+  m->x1 = m->x2 = NULL;
+  m->n = 0;
+}
+
+/* ---- options from the table -------------------------------------------- */
+
+int cli_parse_table_option(const char *prog, fm_option_table table,
+                           void *object, cli_setter set,
+                           cli_messenger message, int argc, char **argv,
+                           int *i)
+{
+  const char *arg = argv[*i], *eq, *value;
+  char name[64];
+  size_t len;
+  if (strncmp(arg, "--", 2) != 0)
+    return 0;
+  arg += 2;
+  eq = strchr(arg, '=');
+  len = eq ? (size_t)(eq - arg) : strlen(arg);
+  if (len >= sizeof name)
+    return 0;
+  memcpy(name, arg, len);
+  name[len] = '\0';
+  if (fm_options_find(table, name) < 0)
+    return 0;
+  if (eq) {
+    value = eq + 1;
+  } else if (*i + 1 < argc) {
+    value = argv[++*i];
+  } else {
+    cli_error(prog, "option --%s needs a value", name);
+    return -1;
+  }
+  if (set(object, name, value) != FM_OK) {
+    cli_error(prog, "%s", message(object));
+    return -1;
+  }
+  (*i)++;
+  return 1;
+}
+
+void cli_print_table_help(FILE *out, fm_option_table table)
+{
+  size_t i, count = fm_options_count(table);
+  for (i = 0; i < count; i++) {
+    const char *values = fm_options_values(table, i);
+    fprintf(out, "  --%s %s\n      %s\n      (default %s; %s)\n",
+            fm_options_name(table, i),
+            fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE",
+            fm_options_doc(table, i), fm_options_default(table, i), values);
+  }
+}
+
+/* ---- writing numbers ----------------------------------------------------- */
+
+void cli_json_number(FILE *out, double v)
+{
+  if (isfinite(v))
+    fprintf(out, "%.17g", v);
+  else
+    fputs("null", out);
+}
+
+void cli_json_array(FILE *out, size_t n, const double *v)
+{
+  size_t i;
+  fputc('[', out);
+  for (i = 0; i < n; i++) {
+    if (i)
+      fputs(", ", out);
+    cli_json_number(out, v[i]);
+  }
+  fputc(']', out);
+}
+
+void cli_json_matrix3(FILE *out, const double M[9])
+{
+  fputc('[', out);
+  cli_json_array(out, 3, M);
+  fputs(", ", out);
+  cli_json_array(out, 3, M + 3);
+  fputs(", ", out);
+  cli_json_array(out, 3, M + 6);
+  fputc(']', out);
+}
+
+void cli_print_matrix3(FILE *out, const double M[9])
+{
+  int i;
+  for (i = 0; i < 3; i++)
+    fprintf(out, "% .16e % .16e % .16e\n", M[3 * i], M[3 * i + 1],
+            M[3 * i + 2]);
+}

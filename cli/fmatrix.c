@@ -1,0 +1,265 @@
+/* fmatrix: estimate the fundamental matrix of matches read from a file or
+ * standard input, and print it (x2^T F x1 = 0). */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli_common.h"
+
+static const char *const prog = "fmatrix";
+
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: fmatrix [OPTIONS] [FILE|-]\n"
+          "Estimates the fundamental matrix F of point matches, one\n"
+          "'x1 y1 x2 y2' line each (pixels; '#' starts a comment), read from\n"
+          "FILE or standard input, and prints F as three lines. Convention:\n"
+          "x2^T F x1 = 0; F has unit Frobenius norm, its largest entry > 0.\n"
+          "\n"
+          "Estimation options (libfm's options table):\n");
+  cli_print_table_help(out, FM_TABLE_ESTIMATOR);
+  fprintf(out,
+          "\nOutput options:\n"
+          "  --json      print everything as JSON: F, all solutions, epipoles,\n"
+          "              residual statistics and per-match residuals,\n"
+          "              condition number, options, timing\n"
+          "  --verbose   also print a summary (method, epipoles, residuals)\n"
+          "              to standard error\n"
+          "  --help      print this help and exit\n"
+          "  --version   print the version and exit\n"
+          "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
+          "degenerate data), 2 bad command line, 3 unreadable or malformed\n"
+          "input. See fmatrix(1).\n");
+}
+
+typedef struct run_options {
+  const char *path;
+  int json, verbose;
+} run_options;
+
+static fm_status set_estimator(void *e, const char *name, const char *value)
+{
+  return fm_estimator_set_string(e, name, value);
+}
+
+static const char *estimator_message(const void *e)
+{
+  return fm_estimator_message(e);
+}
+
+/* Parses the command line into e and opts; returns -1 to go on, or the exit
+ * code to stop with. */
+static int parse_args(int argc, char **argv, fm_estimator *e,
+                      run_options *opts)
+{
+  int i = 1;
+  while (i < argc) {
+    const char *arg = argv[i];
+    int got = cli_parse_table_option(prog, FM_TABLE_ESTIMATOR, e,
+                                     set_estimator, estimator_message, argc,
+                                     argv, &i);
+    if (got < 0)
+      return CLI_EXIT_USAGE;
+    if (got > 0)
+      continue;
+    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+      usage(stdout);
+      return CLI_EXIT_OK;
+    } else if (strcmp(arg, "--version") == 0) {
+      printf("fmatrix (libfm) %s\n", fm_version_string());
+      return CLI_EXIT_OK;
+    } else if (strcmp(arg, "--json") == 0) {
+      opts->json = 1;
+    } else if (strcmp(arg, "--verbose") == 0) {
+      opts->verbose = 1;
+    } else if (strcmp(arg, "--") == 0 && i + 1 < argc && !opts->path) {
+      opts->path = argv[++i];
+    } else if ((arg[0] != '-' || strcmp(arg, "-") == 0) && !opts->path) {
+      opts->path = arg;
+    } else if (arg[0] == '-' && strcmp(arg, "-") != 0) {
+      cli_error(prog, "unknown option '%s' (see fmatrix --help)", arg);
+      return CLI_EXIT_USAGE;
+    } else {
+      cli_error(prog, "more than one input file ('%s')", arg);
+      return CLI_EXIT_USAGE;
+    }
+    i++;
+  }
+  return -1;
+}
+
+static double seconds_now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The pixel position of a homogeneous epipole, or null at infinity. */
+static void json_epipole(FILE *out, const char *name, const double e[3],
+                         int last)
+{
+  fprintf(out, "    \"%s\": {\"homogeneous\": ", name);
+  cli_json_array(out, 3, e);
+  fputs(", \"pixel\": ", out);
+  if (e[2] != 0) {
+    const double p[2] = {e[0] / e[2], e[1] / e[2]};
+    cli_json_array(out, 2, p);
+  } else {
+    fputs("null", out);
+  }
+  fprintf(out, "}%s\n", last ? "" : ",");
+}
+
+static const char *const distance_names[] = {"algebraic", "symmetric",
+                                             "sampson"};
+
+static void json_residuals(FILE *out, const fm_result *r)
+{
+  size_t n = fm_result_match_count(r);
+  double *d = malloc((n ? n : 1) * sizeof *d);
+  int k;
+  fputs("  \"residuals\": {\n", out);
+  for (k = 0; k < 3; k++) {
+    double mean, rms, max;
+    fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
+    fprintf(out, "    \"%s\": {\"mean\": ", distance_names[k]);
+    cli_json_number(out, mean);
+    fputs(", \"rms\": ", out);
+    cli_json_number(out, rms);
+    fputs(", \"max\": ", out);
+    cli_json_number(out, max);
+    if (d && fm_result_get_residuals(r, (fm_distance)k, d) == FM_OK) {
+      fputs(", \"per_match\": ", out);
+      cli_json_array(out, n, d);
+    }
+    fprintf(out, "}%s\n", k < 2 ? "," : "");
+  }
+  fputs("  },\n", out);
+  free(d);
+}
+
+static void json_options(FILE *out, const fm_estimator *e)
+{
+  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
+  fputs("  \"options\": {", out);
+  for (i = 0; i < count; i++) {
+    const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
+    fm_option_type type = fm_options_type(FM_TABLE_ESTIMATOR, i);
+    char value[64];
+    fm_estimator_get_string(e, name, value, sizeof value);
+    if (type == FM_OPTION_CHOICE)
+      fprintf(out, "%s\"%s\": \"%s\"", i ? ", " : "", name, value);
+    else
+      fprintf(out, "%s\"%s\": %s", i ? ", " : "", name, value);
+  }
+  fputs("},\n", out);
+}
+
+static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
+                       double seconds)
+{
+  double F[9], e1[3], e2[3];
+  long long seed = 0;
+  int k, count = fm_result_solution_count(r);
+  fm_estimator_get_int(e, "seed", &seed);
+  fm_result_get_F(r, F);
+  fm_result_get_epipoles(r, e1, e2);
+  fprintf(out, "{\n  \"version\": \"%s\",\n", fm_version_string());
+  fprintf(out, "  \"convention\": \"x2^T F x1 = 0\",\n");
+  fprintf(out, "  \"method\": \"%s\",\n", fm_result_method(r));
+  fprintf(out, "  \"normalization\": \"%s\",\n", fm_result_normalization(r));
+  fprintf(out, "  \"seed\": %lld,\n", seed);
+  fprintf(out, "  \"n\": %zu,\n", fm_result_match_count(r));
+  fputs("  \"F\": ", out);
+  cli_json_matrix3(out, F);
+  fputs(",\n  \"solutions\": [", out);
+  for (k = 0; k < count; k++) {
+    double S[9];
+    fm_result_get_solution(r, k, S);
+    fputs(k ? ", " : "", out);
+    cli_json_matrix3(out, S);
+  }
+  fputs("],\n  \"epipoles\": {\n", out);
+  json_epipole(out, "image1", e1, 0);
+  json_epipole(out, "image2", e2, 1);
+  fputs("  },\n  \"condition_number\": ", out);
+  cli_json_number(out, fm_result_condition_number(r));
+  fputs(",\n", out);
+  json_residuals(out, r);
+  json_options(out, e);
+  fputs("  \"timing\": {\"estimate_seconds\": ", out);
+  cli_json_number(out, seconds);
+  fputs("}\n}\n", out);
+}
+
+static void print_summary(FILE *out, const fm_result *r)
+{
+  double e1[3], e2[3];
+  int k;
+  fm_result_get_epipoles(r, e1, e2);
+  fprintf(out, "fmatrix: method %s, normalization %s, %zu matches, %d "
+          "solution%s, condition number %.3g\n", fm_result_method(r),
+          fm_result_normalization(r), fm_result_match_count(r),
+          fm_result_solution_count(r),
+          fm_result_solution_count(r) > 1 ? "s" : "",
+          fm_result_condition_number(r));
+  fprintf(out, "fmatrix: epipoles (homogeneous) e1 = (%.6g, %.6g, %.6g), "
+          "e2 = (%.6g, %.6g, %.6g)\n", e1[0], e1[1], e1[2], e2[0], e2[1],
+          e2[2]);
+  for (k = 1; k < 3; k++) {
+    double mean, rms, max;
+    fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
+    fprintf(out, "fmatrix: %s distance (px): mean %.6g, rms %.6g, max %.6g\n",
+            distance_names[k], mean, rms, max);
+  }
+}
+
+int main(int argc, char **argv)
+{
+  fm_estimator *e = fm_estimator_new();
+  run_options opts = {NULL, 0, 0};
+  cli_matches m;
+  fm_result *r = NULL;
+  fm_status status;
+  double start;
+  int code;
+  if (!e) {
+    cli_error(prog, "out of memory");
+    return CLI_EXIT_FAILURE;
+  }
+  code = parse_args(argc, argv, e, &opts);
+  if (code >= 0) {
+    fm_estimator_free(e);
+    return code;
+  }
+  if (!cli_read_matches(prog, opts.path, &m)) {
+    fm_estimator_free(e);
+    return CLI_EXIT_INPUT;
+  }
+  start = seconds_now();
+  status = fm_estimate(e, m.n, m.x1, m.x2, &r);
+  if (status != FM_OK) {
+    cli_error(prog, "%s: %s (%s)", opts.path ? opts.path : "<stdin>",
+              fm_estimator_message(e), fm_status_string(status));
+    code = CLI_EXIT_FAILURE;
+  } else {
+    double seconds = seconds_now() - start, F[9];
+    if (opts.json) {
+      print_json(stdout, e, r, seconds);
+    } else {
+      fm_result_get_F(r, F);
+      cli_print_matrix3(stdout, F);
+    }
+    if (opts.verbose)
+      print_summary(stderr, r);
+    code = CLI_EXIT_OK;
+  }
+  fm_result_free(r);
+  cli_matches_free(&m);
+  fm_estimator_free(e);
+  return code;
+}

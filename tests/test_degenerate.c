@@ -1,0 +1,170 @@
+/* Bad input never crashes and never yields an F: each class of bad data
+ * gets its status and a message, and the estimator stays usable. */
+#include "test.h"
+#include "scenes.h"
+
+static const char *const methods[] = {"7point", "8point", "8point-fixed",
+                                      "rank2"};
+
+/* Runs every method on the data and expects `expected` from each, with a
+ * NULL result and a message containing `word`. */
+static void expect_all(size_t n, const double *x1, const double *x2,
+                       fm_status expected, const char *word)
+{
+  size_t m;
+  for (m = 0; m < 4; m++) {
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = (fm_result *)&m; /* must be reset to NULL */
+    fm_estimator_set_string(e, "method", methods[m]);
+    CHECK_STATUS(fm_estimate(e, n, x1, x2, &r), expected);
+    CHECK(r == NULL);
+    if (!strstr(fm_estimator_message(e), word))
+      fprintf(stderr, "%s: message '%s' lacks '%s'\n", methods[m],
+              fm_estimator_message(e), word);
+    CHECK(strstr(fm_estimator_message(e), word) != NULL);
+    fm_estimator_free(e);
+  }
+}
+
+static void too_few(void)
+{
+  scene s;
+  fm_estimator *e = fm_estimator_new();
+  fm_result *r = NULL;
+  CHECK(make_scene(&s, SCENE_GENERAL, 8, 0, 0, 1));
+  fm_estimator_set_string(e, "method", "7point");
+  CHECK_STATUS(fm_estimate(e, 6, s.x1, s.x2, &r), FM_ETOOFEW);
+  CHECK(strstr(fm_estimator_message(e), "at least 7") != NULL);
+  CHECK_STATUS(fm_estimate(e, 7, s.x1, s.x2, &r), FM_OK);
+  fm_result_free(r);
+  fm_estimator_set_string(e, "method", "8point");
+  CHECK_STATUS(fm_estimate(e, 7, s.x1, s.x2, &r), FM_ETOOFEW);
+  CHECK(r == NULL);
+  CHECK_STATUS(fm_estimate(e, 0, NULL, NULL, &r), FM_ETOOFEW);
+  fm_estimator_free(e);
+}
+
+static void non_finite(void)
+{
+  scene s;
+  CHECK(make_scene(&s, SCENE_GENERAL, 20, 0, 0, 1));
+  s.x2[2 * 13 + 1] = NAN;
+  expect_all(20, s.x1, s.x2, FM_ENONFINITE, "match 14 of 20");
+  s.x2[2 * 13 + 1] = 5;
+  s.x1[0] = -INFINITY;
+  expect_all(20, s.x1, s.x2, FM_ENONFINITE, "match 1 of 20");
+}
+
+static void identical_and_collinear(void)
+{
+  scene s;
+  size_t i;
+  CHECK(make_scene(&s, SCENE_GENERAL, 20, 0, 0, 2));
+  for (i = 0; i < 20; i++) {
+    s.x1[2 * i] = 100;
+    s.x1[2 * i + 1] = 200;
+  }
+  expect_all(20, s.x1, s.x2, FM_EDEGENERATE, "image 1 are identical");
+  for (i = 0; i < 20; i++) {
+    s.x1[2 * i] = 10 + 3.0 * (double)i;
+    s.x1[2 * i + 1] = 20 + 2.0 * (double)i; /* all on one line */
+  }
+  expect_all(20, s.x1, s.x2, FM_EDEGENERATE, "image 1 are collinear");
+  CHECK(make_scene(&s, SCENE_GENERAL, 20, 0, 0, 2));
+  for (i = 0; i < 20; i++)
+    s.x2[2 * i + 1] = 240; /* a horizontal line in image 2 */
+  expect_all(20, s.x1, s.x2, FM_EDEGENERATE, "image 2 are collinear");
+}
+
+static void duplicates(void)
+{
+  scene s;
+  fm_estimator *e = fm_estimator_new();
+  fm_result *r = NULL;
+  CHECK(make_scene(&s, SCENE_GENERAL, 9, 0, 0, 3));
+  /* Nine matches, two of them copies: only seven distinct. */
+  memcpy(&s.x1[2 * 7], &s.x1[0], 2 * sizeof(double));
+  memcpy(&s.x2[2 * 7], &s.x2[0], 2 * sizeof(double));
+  memcpy(&s.x1[2 * 8], &s.x1[2], 2 * sizeof(double));
+  memcpy(&s.x2[2 * 8], &s.x2[2], 2 * sizeof(double));
+  CHECK_STATUS(fm_estimate(e, 9, s.x1, s.x2, &r), FM_EDEGENERATE);
+  CHECK(strstr(fm_estimator_message(e), "only 7 of the 9") != NULL);
+  /* The 7-point method is content with seven distinct matches. */
+  fm_estimator_set_string(e, "method", "7point");
+  CHECK_STATUS(fm_estimate(e, 9, s.x1, s.x2, &r), FM_OK);
+  fm_result_free(r);
+  fm_estimator_free(e);
+}
+
+/* Matches related by a homography x2 = H x1: noise-free coplanar scene
+ * points, or a pure rotation. F is then a 2-parameter family (Sect. 5.2). */
+static void homography(const double H[9], size_t n)
+{
+  double x1[2 * 64], x2[2 * 64];
+  size_t i;
+  for (i = 0; i < n; i++) {
+    double u = 37.0 * (double)(i % 8) + 5.0 * (double)(i / 8) + 11;
+    double v = 29.0 * (double)(i / 8) + 3.0 * (double)((i * i) % 7) + 7;
+    double w = H[6] * u + H[7] * v + H[8];
+    x1[2 * i] = u;
+    x1[2 * i + 1] = v;
+    x2[2 * i] = (H[0] * u + H[1] * v + H[2]) / w;
+    x2[2 * i + 1] = (H[3] * u + H[4] * v + H[5]) / w;
+  }
+  expect_all(n, x1, x2, FM_EDEGENERATE, "undetermined");
+}
+
+static void null_arguments(void)
+{
+  scene s;
+  fm_estimator *e = fm_estimator_new();
+  fm_result *r = NULL;
+  CHECK(make_scene(&s, SCENE_GENERAL, 10, 0, 0, 4));
+  CHECK_STATUS(fm_estimate(NULL, 10, s.x1, s.x2, &r), FM_EINVAL);
+  CHECK_STATUS(fm_estimate(e, 10, NULL, s.x2, &r), FM_EINVAL);
+  CHECK_STATUS(fm_estimate(e, 10, s.x1, NULL, &r), FM_EINVAL);
+  CHECK_STATUS(fm_estimate(e, 10, s.x1, s.x2, NULL), FM_EINVAL);
+  CHECK(r == NULL);
+  /* After all these failures the estimator still works. */
+  CHECK_STATUS(fm_estimate(e, 10, s.x1, s.x2, &r), FM_OK);
+  CHECK(fm_estimator_message(e)[0] == '\0');
+  if (r) {
+    double G[9];
+    fm_result_get_F(r, G);
+    CHECK(F_distance(s.F, G) < 1e-9);
+  }
+  fm_result_free(r);
+  fm_estimator_free(e);
+  fm_estimator_free(NULL);
+  fm_result_free(NULL);
+  CHECK(strlen(fm_estimator_message(NULL)) > 0);
+}
+
+/* The input arrays are never written. */
+static void inputs_untouched(void)
+{
+  scene s;
+  double c1[40], c2[40];
+  fm_result *r = NULL;
+  CHECK(make_scene(&s, SCENE_GENERAL, 20, 1, 0, 5));
+  memcpy(c1, s.x1, sizeof c1);
+  memcpy(c2, s.x2, sizeof c2);
+  CHECK_STATUS(estimate_with("rank2", "affine", 20, s.x1, s.x2, &r), FM_OK);
+  CHECK(memcmp(c1, s.x1, sizeof c1) == 0 && memcmp(c2, s.x2, sizeof c2) == 0);
+  fm_result_free(r);
+}
+
+int main(void)
+{
+  const double plane[9] = {1.1, 0.05, 12, -0.03, 0.95, -7, 1e-4, 2e-4, 1};
+  const double rotation[9] = {0.99, -0.1, 30, 0.1, 0.99, -4, 0, 0, 1};
+  too_few();
+  non_finite();
+  identical_and_collinear();
+  duplicates();
+  homography(plane, 64);
+  homography(rotation, 30);
+  null_arguments();
+  inputs_untouched();
+  return test_finish("test_degenerate");
+}

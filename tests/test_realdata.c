@@ -1,0 +1,81 @@
+/* Real image pairs (kusvod2): the normalised 8-point fitted to each pair's
+ * hand-verified correspondences explains them to about a pixel. Skips (exit
+ * code 77) when the data folder is absent. Usage: test_realdata DIR */
+#include <string.h>
+
+#include "test.h"
+#include "fmatrix.h"
+
+#define SKIP_CODE 77
+#define MAX_POINTS 64
+
+/* Reads up to MAX_POINTS "x1 y1 x2 y2" lines; returns the count, -1 when
+ * the file cannot be opened. */
+static int read_points(const char *path, double *x1, double *x2)
+{
+  FILE *f = fopen(path, "r");
+  char line[512];
+  int n = 0;
+  if (!f)
+    return -1;
+  while (fgets(line, sizeof line, f) && n < MAX_POINTS) {
+    double v[4];
+    if (line[0] == '#' ||
+        sscanf(line, "%lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3]) != 4)
+      continue;
+    x1[2 * n] = v[0];
+    x1[2 * n + 1] = v[1];
+    x2[2 * n] = v[2];
+    x2[2 * n + 1] = v[3];
+    n++;
+  }
+  fclose(f);
+  return n;
+}
+
+int main(int argc, char **argv)
+{
+  char path[1024], name[128];
+  FILE *index;
+  double total = 0;
+  int pairs = 0;
+  if (argc < 2) {
+    fprintf(stderr, "usage: test_realdata DIR\n");
+    return 2;
+  }
+  snprintf(path, sizeof path, "%s/index.tsv", argv[1]);
+  if (!(index = fopen(path, "r"))) {
+    printf("test_realdata: %s not found, skipped\n", path);
+    return SKIP_CODE;
+  }
+  while (fscanf(index, "%127s%*[^\n]", name) == 1) {
+    double x1[2 * MAX_POINTS], x2[2 * MAX_POINTS], mean = 0;
+    fm_estimator *e;
+    fm_result *r = NULL;
+    int n;
+    if (strcmp(name, "name") == 0)
+      continue; /* header */
+    snprintf(path, sizeof path, "%s/%s.gt", argv[1], name);
+    n = read_points(path, x1, x2);
+    CHECK(n >= 9);
+    e = fm_estimator_new();
+    CHECK_STATUS(fm_estimate(e, (size_t)n, x1, x2, &r), FM_OK);
+    if (r) {
+      fm_result_residual_stats(r, FM_DISTANCE_SYMMETRIC, &mean, NULL, NULL);
+      printf("%-10s %2d points: mean symmetric epipolar distance %.3f px\n",
+             name, n, mean);
+      CHECK(mean < 3.0);
+      total += mean;
+      pairs++;
+    }
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+  fclose(index);
+  CHECK(pairs == 16);
+  if (pairs) {
+    printf("average over %d pairs: %.3f px\n", pairs, total / pairs);
+    CHECK(total / pairs < 1.2);
+  }
+  return test_finish("test_realdata");
+}

@@ -195,15 +195,39 @@ int cli_parse_table_option(const char *prog, fm_option_table table,
   return 1;
 }
 
+/* Writes text word-wrapped to lines of at most `width` columns, each
+ * indented by `indent` spaces. */
+static void print_wrapped(FILE *out, const char *text, int indent, int width)
+{
+  int column = 0;
+  while (*text) {
+    size_t word = strcspn(text, " ");
+    if (column > indent && column + 1 + (int)word > width) {
+      fputc('\n', out);
+      column = 0;
+    }
+    if (column == 0)
+      column = fprintf(out, "%*s", indent, "");
+    else
+      column += fprintf(out, " ");
+    column += fprintf(out, "%.*s", (int)word, text);
+    text += word;
+    text += strspn(text, " ");
+  }
+  fputc('\n', out);
+}
+
 void cli_print_table_help(FILE *out, fm_option_table table)
 {
   size_t i, count = fm_options_count(table);
   for (i = 0; i < count; i++) {
-    const char *values = fm_options_values(table, i);
-    fprintf(out, "  --%s %s\n      %s\n      (default %s; %s)\n",
-            fm_options_name(table, i),
-            fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE",
-            fm_options_doc(table, i), fm_options_default(table, i), values);
+    char line[512];
+    fprintf(out, "  --%s %s\n", fm_options_name(table, i),
+            fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE");
+    snprintf(line, sizeof line, "%s (default %s; %s)",
+             fm_options_doc(table, i), fm_options_default(table, i),
+             fm_options_values(table, i));
+    print_wrapped(out, line, 6, 78);
   }
 }
 

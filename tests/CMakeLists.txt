@@ -23,3 +23,14 @@ add_executable(test_realdata test_realdata.c)
 target_link_libraries(test_realdata PRIVATE fmatrix fm_warnings)
 add_test(NAME test_realdata COMMAND test_realdata ${FM_TEST_DATA})
 set_tests_properties(test_realdata PROPERTIES SKIP_RETURN_CODE 77)
+
+# Command-line cases (tests/cli/cli_tests.sh), one CTest test each.
+if(FM_BUILD_CLI)
+  set(FM_CLI_CASES help version golden pipeline stdin json comments bad-lines
+      missing-file too-few degenerate usage equals-form fmsynth)
+  foreach(c ${FM_CLI_CASES})
+    add_test(NAME cli_${c}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh
+              $<TARGET_FILE_DIR:fmatrix_tool> ${PROJECT_SOURCE_DIR} ${c})
+  endforeach()
+endif()

@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# Command-line cases for fmatrix and fmsynth: exact exit codes, messages
+# with file and line, and outputs. Usage: cli_tests.sh BIN_DIR SOURCE_DIR CASE
+set -u
+bin=$1 src=$2 case=$3
+fmatrix="$bin/fmatrix" fmsynth="$bin/fmsynth"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+
+fail() { echo "FAIL [$case]: $*" >&2; exit 1; }
+
+# run CMD...: runs it, keeping stdout, stderr and the exit code.
+run() { "$@" >out.txt 2>err.txt; code=$?; }
+
+expect_code() { [ "$code" -eq "$1" ] || fail "exit code $code, expected $1 (stderr: $(cat err.txt))"; }
+expect_err() { grep -qF -- "$1" err.txt || fail "stderr lacks '$1': $(cat err.txt)"; }
+expect_no_stdout() { [ ! -s out.txt ] || fail "stdout not empty: $(head -3 out.txt)"; }
+
+# Compares two files of numbers entry by entry: |a - b| <= tol.
+same_numbers() {
+  awk -v tol="$3" 'NR == FNR { for (i = 1; i <= NF; i++) a[++n] = $i; next }
+    { for (i = 1; i <= NF; i++) { m++; d = a[m] - $i; if (d < 0) d = -d;
+        if (d > tol) { printf "entry %d: %s vs %s\n", m, a[m], $i; bad = 1 } } }
+    END { if (m != n || n == 0) { print "sizes differ: " n " vs " m; bad = 1 }
+          exit bad }' "$1" "$2"
+}
+
+# An input error: exit 3, "fmatrix: error: FILE:LINE: what", no F.
+input_error() {
+  printf '%b' "$1" > bad.txt
+  run "$fmatrix" bad.txt
+  expect_code 3
+  expect_err "fmatrix: error: bad.txt:$2: $3"
+  expect_no_stdout
+}
+
+# An estimation failure: exit 1, the reason, no F.
+estimation_error() {
+  run "$fmatrix" "${@:2}"
+  expect_code 1
+  expect_err "$1"
+  expect_no_stdout
+}
+
+# n matches "x1 y1 x2 y2" from an awk expression of i.
+matches() { awk -v n="$1" "BEGIN { for (i = 0; i < n; i++) print $2 }"; }
+
+case $case in
+help)
+  run "$fmatrix" --help; expect_code 0
+  for opt in method normalization enforce-rank2 rank-tolerance seed; do
+    grep -q -- "--$opt " out.txt || fail "--help lacks --$opt"
+  done
+  run "$fmsynth" --help; expect_code 0
+  grep -q -- "--baseline-x " out.txt || fail "fmsynth --help lacks --baseline-x" ;;
+version)
+  run "$fmatrix" --version; expect_code 0
+  grep -qE '^fmatrix \(libfm\) [0-9]+\.[0-9]+\.[0-9]+$' out.txt || fail "bad version: $(cat out.txt)"
+  run "$fmsynth" --version; expect_code 0 ;;
+golden)
+  # The bundled example's F, to 1e-12 per entry.
+  run "$fmatrix" "$src/examples/scene.matches"; expect_code 0
+  [ "$(wc -l < out.txt)" -eq 3 ] || fail "F is not three lines"
+  same_numbers out.txt "$src/tests/cli/scene.F" 1e-12 || fail "F differs from tests/cli/scene.F" ;;
+pipeline)
+  # Noise-free synthetic matches: every method recovers the true F.
+  "$fmsynth" --n 40 --seed 4 --F true.txt > m.txt || fail "fmsynth failed"
+  for method in 7point 8point 8point-fixed rank2; do
+    "$fmatrix" --method "$method" < m.txt > est.txt || fail "$method failed"
+    same_numbers est.txt true.txt 1e-9 || fail "$method: F differs from the truth"
+  done
+  # The header of fmsynth's output holds the same true F.
+  grep '^#   ' m.txt | sed 's/^#//' > header.txt
+  same_numbers header.txt true.txt 0 || fail "header F differs from --F" ;;
+stdin)
+  "$fmsynth" --n 20 --seed 2 > m.txt
+  "$fmatrix" m.txt > a.txt && "$fmatrix" - < m.txt > b.txt && "$fmatrix" < m.txt > c.txt || fail "run failed"
+  cmp -s a.txt b.txt && cmp -s a.txt c.txt || fail "file and stdin differ" ;;
+json)
+  run "$fmatrix" --json --method 7point "$src/examples/scene.matches"; expect_code 0
+  for key in '"F": [[' '"solutions": [' '"epipoles"' '"image1"' '"pixel"' \
+             '"condition_number"' '"symmetric": {"mean"' '"sampson"' \
+             '"per_match"' '"method": "7point"' '"seed": 0' '"n": 60' \
+             '"estimate_seconds"' '"rank-tolerance": 1e-10'; do
+    grep -qF -- "$key" out.txt || fail "JSON lacks $key"
+  done
+  # Balanced brackets and no bare nan/inf.
+  awk '{ o += gsub(/[[{]/, "&"); c += gsub(/[]}]/, "&") } END { exit o != c }' out.txt || fail "unbalanced JSON"
+  ! grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' out.txt || fail "non-finite number in JSON" ;;
+comments)
+  # Comments, blank lines, trailing comments, tabs and CRLF endings.
+  "$fmsynth" --n 12 --seed 5 | grep -v '^#' > plain.txt
+  { echo "# header"; echo; awk '{ print $0 "  # note\r" }' plain.txt | sed 's/ /\t/'; } > fancy.txt
+  "$fmatrix" plain.txt > a.txt && "$fmatrix" fancy.txt > b.txt || fail "run failed: $(cat err.txt 2>/dev/null)"
+  cmp -s a.txt b.txt || fail "comments change the result" ;;
+bad-lines)
+  input_error '1 2 3 4\n1 2 3\n' 2 "expected four numbers 'x1 y1 x2 y2', found fewer"
+  input_error '# c\n\nabc 1 2 3\n' 3 "expected four numbers"
+  input_error '1 2 3 4x\n' 1 "malformed number"
+  input_error '1 2 3 4\n1,5 2 3 4\n' 2 "malformed number"
+  input_error '1 2 3 4 5\n' 1 "more than four values"
+  input_error '1 2 3 4\n5 6 7 8\nnan 1 2 3\n' 3 "coordinate is NaN or infinite"
+  input_error '1 2 inf 3\n' 1 "coordinate is NaN or infinite"
+  input_error '1 2 3 1e999\n' 1 "coordinate is NaN or infinite" ;;
+missing-file)
+  run "$fmatrix" no-such-file.txt
+  expect_code 3; expect_err "fmatrix: error: no-such-file.txt: cannot open" ;;
+too-few)
+  matches 5 '10*i, i*i, 3*i, 7' > five.txt
+  estimation_error "method '8point' needs at least 8 matches, got 5" five.txt
+  estimation_error "method '7point' needs at least 7 matches, got 5" --method 7point five.txt
+  : > empty.txt
+  estimation_error "needs at least 8 matches, got 0" empty.txt ;;
+degenerate)
+  matches 20 '"5 5", 3*i, i*i' > same.txt
+  estimation_error "all points of image 1 are identical" same.txt
+  matches 20 '2*i, 3*i+1, i*i, 50-i*i' > line.txt
+  estimation_error "the points of image 1 are collinear" line.txt
+  # A homography (coplanar scene, noise-free): F is not determined.
+  matches 40 '(i%8)*37+11, int(i/8)*29+7, 1.1*((i%8)*37+11)+12, 0.9*(int(i/8)*29+7)-3' > plane.txt
+  for method in 7point 8point 8point-fixed rank2; do
+    estimation_error "leave F undetermined" --method "$method" plane.txt
+  done
+  "$fmsynth" --n 7 --seed 3 | grep -v '^#' > seven.txt
+  cat seven.txt seven.txt > dup.txt
+  estimation_error "only 7 of the 14 matches are distinct" dup.txt ;;
+usage)
+  run "$fmatrix" --bogus; expect_code 2; expect_err "unknown option '--bogus'"
+  run "$fmatrix" --method 9point x.txt; expect_code 2; expect_err "takes one of 7point|8point|8point-fixed|rank2"
+  run "$fmatrix" --method; expect_code 2; expect_err "option --method needs a value"
+  run "$fmatrix" --rank-tolerance 2; expect_code 2; expect_err "outside [0, 0.1]"
+  run "$fmatrix" --seed=-3; expect_code 2; expect_err "needs an integer"
+  run "$fmatrix" a.txt b.txt; expect_code 2; expect_err "more than one input file"
+  run "$fmsynth" --n 0; expect_code 2; expect_err "needs an integer in [1, 100000000], not 0"
+  run "$fmsynth" extra; expect_code 2; expect_err "unknown argument 'extra'" ;;
+equals-form)
+  "$fmsynth" --n 30 --seed 8 --sigma=1 > m.txt
+  "$fmatrix" --method=rank2 --normalization=affine m.txt > a.txt &&
+    "$fmatrix" --method rank2 --normalization affine m.txt > b.txt || fail "run failed"
+  cmp -s a.txt b.txt || fail "--name=value and --name value differ" ;;
+fmsynth)
+  run "$fmsynth" --n 200 --outliers 0.3 --mask mask.txt --seed 9; expect_code 0
+  [ "$(grep -vc '^#' out.txt)" -eq 200 ] || fail "not 200 matches"
+  [ "$(grep -c '^0$' mask.txt)" -eq 60 ] || fail "mask does not mark 60 outliers"
+  "$fmsynth" --n 50 --seed 9 > a.txt; "$fmsynth" --n 50 --seed 9 > b.txt
+  cmp -s a.txt b.txt || fail "same seed, different output"
+  run "$fmsynth" --pan 180; expect_code 1; expect_err "do not overlap"
+  run "$fmsynth" --baseline-x 0 --baseline-y 0 --baseline-z 0; expect_code 1; expect_err "camera centres coincide"
+  run "$fmsynth" --F /no/such/dir/F.txt; expect_code 3; expect_err "cannot write" ;;
+*)
+  fail "unknown case" ;;
+esac
+echo "ok [$case]"

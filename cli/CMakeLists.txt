@@ -3,7 +3,10 @@ target_link_libraries(fm_cli_common PUBLIC fmatrix PRIVATE fm_warnings)
 
 foreach(tool fmatrix fmsynth)
   add_executable(${tool}_tool ${tool}.c)
-  set_target_properties(${tool}_tool PROPERTIES OUTPUT_NAME ${tool})
+  # Relative RPATH: the installed tools find the library wherever the
+  # prefix is moved.
+  set_target_properties(${tool}_tool PROPERTIES OUTPUT_NAME ${tool}
+    INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   target_link_libraries(${tool}_tool PRIVATE fm_cli_common fmatrix fm_warnings)
   install(TARGETS ${tool}_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()

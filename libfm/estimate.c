@@ -65,7 +65,7 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
                                const double *x1, const double *x2)
 {
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
-  size_t i, n = r->n, need = min_matches[r->method], distinct;
+  size_t i, n = r->n, need = min_matches[r->method];
   fm_status status;
   if (n < need) {
     fmi_message_set(self->message,
@@ -80,17 +80,6 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
                       "infinite coordinate", i + 1, n);
       return FM_ENONFINITE;
     }
-  distinct = count_distinct(n, x1, x2);
-  if (distinct == 0) {
-    fmi_message_set(self->message, "out of memory");
-    return FM_ENOMEM;
-  }
-  if (distinct < need) {
-    fmi_message_set(self->message,
-                    "only %zu of the %zu matches are distinct; method '%s' "
-                    "needs %zu", distinct, n, r->method_name, need);
-    return FM_EDEGENERATE;
-  }
   status = check_spread(self, 1, n, x1, tolerance);
   if (status == FM_OK)
     status = check_spread(self, 2, n, x2, tolerance);
@@ -98,21 +87,30 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
 }
 
 /* The linear system must leave F unique: a null space of U_n of dimension
- * 1 (2 for the 7-point, whose cubic then picks F). Noise-free coplanar
- * points, for one, leave it larger (Sect. 5.2). */
-static fm_status check_rank(fm_estimator *self, int method, size_t n,
+ * 1 (2 for the 7-point, whose cubic then picks F). Too few distinct
+ * matches, or noise-free coplanar points, leave it larger (Sect. 5.2). */
+static fm_status check_rank(fm_estimator *self, const fm_result *r,
+                            const double *x1, const double *x2,
                             const double s[9])
 {
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
-  int k = method == FMI_METHOD_7POINT ? 6 : 7;
-  if (s[k] <= tolerance * s[0]) {
+  size_t n = r->n, need = min_matches[r->method], distinct;
+  int k = r->method == FMI_METHOD_7POINT ? 6 : 7;
+  if (s[k] > tolerance * s[0])
+    return FM_OK;
+  /* Say why: duplicates are the simple explanation, checked only now so
+   * that the common path does not pay for sorting. */
+  distinct = count_distinct(n, x1, x2);
+  if (distinct > 0 && distinct < need)
+    fmi_message_set(self->message,
+                    "only %zu of the %zu matches are distinct; method '%s' "
+                    "needs %zu", distinct, n, r->method_name, need);
+  else
     fmi_message_set(self->message,
                     "the %zu matches leave F undetermined: U_n has rank "
                     "below %d (coplanar scene points, or a critical "
                     "configuration; Sect. 5.2)", n, k + 1);
-    return FM_EDEGENERATE;
-  }
-  return FM_OK;
+  return FM_EDEGENERATE;
 }
 
 /* The method's solutions in normalised coordinates; returns their count, 0
@@ -229,7 +227,7 @@ static fm_status run_method(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "LAPACK failed on the design matrix");
     return status;
   }
-  status = check_rank(self, r->method, n, s);
+  status = check_rank(self, r, x1, x2, s);
   if (status != FM_OK)
     return status;
   /* kappa = lambda_1 / lambda_8 of U^T U = (s_1 / s_8)^2, Sect. 3.2.5. */

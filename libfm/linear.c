@@ -17,29 +17,52 @@ static void design_row(const double p1[2], const double p2[2], double u[9])
   u[6] = p1[0];         u[7] = p1[1];         u[8] = 1;
 }
 
+/* Rows of U_n appended to R per QR step: the buffer stays in cache. */
+#define FMI_QR_BLOCK 128
+
 fm_status fmi_design_reduce(size_t n, const double *x1, const double *x2,
                             double R[81])
 {
-  size_t m = n < 9 ? 9 : n, i;
-  double *U = calloc(m * 9, sizeof *U), tau[9], u[9];
+  /* Stream U_n through a (9 + block) x 9 buffer: its first 9 rows hold the R
+   * of the rows so far, the next ones a block of new rows; a Householder QR
+   * of the buffer gives the R of both. Never U_n^T U_n, which would square
+   * the condition number. */
+  const lapack_int ld = 9 + FMI_QR_BLOCK;
+  double buf[(9 + FMI_QR_BLOCK) * 9], tau[9], u[9], work_size;
+  double *work;
+  lapack_int lwork;
+  size_t i = 0;
   int j, k;
-  if (!U)
-    return FM_ENOMEM;
-  for (i = 0; i < n; i++) {
-    design_row(&x1[2 * i], &x2[2 * i], u);
-    for (j = 0; j < 9; j++)
-      U[i + m * (size_t)j] = u[j];
-  }
-  /* Householder QR, never U_n^T U_n: squaring would square kappa. */
-  if (LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)m, 9, U, (lapack_int)m,
-                     tau) != 0) {
-    free(U);
+  if (LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, ld, 9, buf, ld, tau, &work_size,
+                          -1) != 0)
     return FM_ENUMERIC;
-  }
+  lwork = (lapack_int)work_size;
+  if (!(work = malloc((size_t)lwork * sizeof *work)))
+    return FM_ENOMEM;
+  memset(buf, 0, sizeof buf);
+  do {
+    size_t rows = 0;
+    for (; i < n && rows < FMI_QR_BLOCK; i++, rows++) {
+      design_row(&x1[2 * i], &x2[2 * i], u);
+      for (j = 0; j < 9; j++)
+        buf[9 + rows + (size_t)ld * (size_t)j] = u[j];
+    }
+    for (; rows < FMI_QR_BLOCK; rows++) /* pad the last block with zeros */
+      for (j = 0; j < 9; j++)
+        buf[9 + rows + (size_t)ld * (size_t)j] = 0;
+    if (LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, ld, 9, buf, ld, tau, work,
+                            lwork) != 0) {
+      free(work);
+      return FM_ENUMERIC;
+    }
+    for (j = 0; j < 9; j++) /* keep R: zero below its diagonal */
+      for (k = j + 1; k < 9; k++)
+        buf[k + ld * j] = 0;
+  } while (i < n);
+  free(work);
   for (j = 0; j < 9; j++)
     for (k = 0; k < 9; k++)
-      R[k + 9 * j] = k <= j ? U[(size_t)k + m * (size_t)j] : 0;
-  free(U);
+      R[k + 9 * j] = buf[k + ld * j];
   return FM_OK;
 }
 

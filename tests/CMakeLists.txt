@@ -34,3 +34,19 @@ if(FM_BUILD_CLI)
               $<TARGET_FILE_DIR:fmatrix_tool> ${PROJECT_SOURCE_DIR} ${c})
   endforeach()
 endif()
+
+# Documentation consistency with the options table.
+add_executable(list_options list_options.c)
+target_link_libraries(list_options PRIVATE fmatrix fm_warnings)
+if(FM_BUILD_CLI)
+  add_test(NAME docs_consistency
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_tests.sh
+            $<TARGET_FILE:list_options> $<TARGET_FILE_DIR:fmatrix_tool>
+            ${PROJECT_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
+# The installed package works from a moved prefix, both ways.
+add_test(NAME install_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})

@@ -46,7 +46,10 @@ if(FM_BUILD_CLI)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
-# The installed package works from a moved prefix, both ways.
-add_test(NAME install_package
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR})
+# The installed package works from a moved prefix, both ways. (Not under the
+# sanitizers: an instrumented library cannot be loaded by the plain example.)
+if(NOT FM_SANITIZE)
+  add_test(NAME install_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

@@ -42,11 +42,11 @@ static size_t count_distinct(size_t n, const double *x1, const double *x2)
 }
 
 /* Identical or collinear points of one image make F undetermined. */
-static fm_status check_spread(fm_estimator *self, int image, size_t n,
-                              const double *x, double tolerance)
+static fm_status check_spread(fm_estimator *self, int image,
+                              const fmi_point_stats *st, double tolerance)
 {
   double major, minor;
-  fmi_points_spread(n, x, &major, &minor);
+  fmi_points_spread(st, &major, &minor);
   if (major == 0) {
     fmi_message_set(self->message, "all points of image %d are identical",
                     image);
@@ -61,8 +61,10 @@ static fm_status check_spread(fm_estimator *self, int image, size_t n,
   return FM_OK;
 }
 
+/* Enough matches, all finite, spread in both images; computes the point
+ * statistics the normalisation needs. */
 static fm_status check_matches(fm_estimator *self, const fm_result *r,
-                               const double *x1, const double *x2)
+                               fmi_point_stats *st1, fmi_point_stats *st2)
 {
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
   size_t i, n = r->n, need = min_matches[r->method];
@@ -74,15 +76,17 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
     return FM_ETOOFEW;
   }
   for (i = 0; i < n; i++)
-    if (!fmi_all_finite(2, &x1[2 * i]) || !fmi_all_finite(2, &x2[2 * i])) {
+    if (!fmi_all_finite(2, &r->x1[2 * i]) || !fmi_all_finite(2, &r->x2[2 * i])) {
       fmi_message_set(self->message,
                       "match %zu of %zu (counting from 1) has a NaN or "
                       "infinite coordinate", i + 1, n);
       return FM_ENONFINITE;
     }
-  status = check_spread(self, 1, n, x1, tolerance);
+  fmi_point_stats_compute(n, r->x1, st1);
+  fmi_point_stats_compute(n, r->x2, st2);
+  status = check_spread(self, 1, st1, tolerance);
   if (status == FM_OK)
-    status = check_spread(self, 2, n, x2, tolerance);
+    status = check_spread(self, 2, st2, tolerance);
   return status;
 }
 
@@ -90,7 +94,6 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
  * 1 (2 for the 7-point, whose cubic then picks F). Too few distinct
  * matches, or noise-free coplanar points, leave it larger (Sect. 5.2). */
 static fm_status check_rank(fm_estimator *self, const fm_result *r,
-                            const double *x1, const double *x2,
                             const double s[9])
 {
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
@@ -100,7 +103,7 @@ static fm_status check_rank(fm_estimator *self, const fm_result *r,
     return FM_OK;
   /* Say why: duplicates are the simple explanation, checked only now so
    * that the common path does not pay for sorting. */
-  distinct = count_distinct(n, x1, x2);
+  distinct = count_distinct(n, r->x1, r->x2);
   if (distinct > 0 && distinct < need)
     fmi_message_set(self->message,
                     "only %zu of the %zu matches are distinct; method '%s' "
@@ -191,43 +194,26 @@ static fm_status denormalize(const double T1[9], const double T2[9],
   return fm_normalize_F(F, F);
 }
 
-static void fill_residuals(fm_result *r, const double *x1, const double *x2)
-{
-  size_t i, n = r->n;
-  for (i = 0; i < n; i++) {
-    const double *p1 = &x1[2 * i], *p2 = &x2[2 * i];
-    r->residuals[i] = fmi_algebraic(r->F[0], p1, p2);
-    r->residuals[n + i] = fmi_symmetric(r->F[0], p1, p2);
-    r->residuals[2 * n + i] = fmi_sampson(r->F[0], p1, p2);
-  }
-}
-
 /* Normalise, reduce U_n, check its rank and solve: the solutions in pixels
  * into r. */
 static fm_status run_method(fm_estimator *self, fm_result *r,
-                            const double *x1, const double *x2,
-                            double *work /* 4 n */)
+                            const fmi_point_stats *st1,
+                            const fmi_point_stats *st2)
 {
-  size_t n = r->n;
   double T1[9], T2[9], R[81], s[9], Vt[81], Fn[FM_MAX_SOLUTIONS][9];
-  double *xn1 = work, *xn2 = work + 2 * n;
   fm_status status;
   int k;
-  status = fmi_normalize_points(r->normalization, n, x1, T1, xn1);
-  if (status == FM_OK)
-    status = fmi_normalize_points(r->normalization, n, x2, T2, xn2);
-  if (status != FM_OK) {
+  if (fmi_normalization(r->normalization, st1, T1) != FM_OK ||
+      fmi_normalization(r->normalization, st2, T2) != FM_OK) {
     fmi_message_set(self->message, "cannot normalise the points");
-    return status;
+    return FM_EDEGENERATE;
   }
-  status = fmi_design_reduce(n, xn1, xn2, R);
-  if (status == FM_OK)
-    status = fmi_svd9(R, s, Vt);
-  if (status != FM_OK) {
+  fmi_design_reduce(r->n, r->x1, r->x2, T1, T2, R);
+  if (fmi_svd9(R, s, Vt) != FM_OK) {
     fmi_message_set(self->message, "LAPACK failed on the design matrix");
-    return status;
+    return FM_ENUMERIC;
   }
-  status = check_rank(self, r, x1, x2, s);
+  status = check_rank(self, r, s);
   if (status != FM_OK)
     return status;
   /* kappa = lambda_1 / lambda_8 of U^T U = (s_1 / s_8)^2, Sect. 3.2.5. */
@@ -241,38 +227,45 @@ static fm_status run_method(fm_estimator *self, fm_result *r,
                       r->method_name);
       return FM_EDEGENERATE;
     }
-  rank_solutions(r->count, r->F, n, x1, x2);
+  rank_solutions(r->count, r->F, r->n, r->x1, r->x2);
   return FM_OK;
 }
 
-/* A result for n matches with the options of self, not yet computed. */
-static fm_result *new_result(const fm_estimator *self, size_t n)
+/* A result holding copies of the n matches and the options of self, not
+ * yet computed. */
+static fm_result *new_result(const fm_estimator *self, size_t n,
+                             const double *x1, const double *x2)
 {
-  size_t count;
+  size_t count, bytes = 2 * n * sizeof(double);
   const fmi_option_def *defs = fmi_options_table(FM_TABLE_ESTIMATOR, &count);
   fm_result *r = calloc(1, sizeof *r);
-  if (r && !(r->residuals = malloc(3 * (n ? n : 1) * sizeof *r->residuals))) {
-    free(r);
+  if (!r)
+    return NULL;
+  r->x1 = malloc(bytes ? bytes : 1);
+  r->x2 = malloc(bytes ? bytes : 1);
+  if (!r->x1 || !r->x2) {
+    fm_result_free(r);
     return NULL;
   }
-  if (r) {
-    r->n = n;
-    r->method = (int)self->options[FMI_EST_METHOD].integer;
-    r->normalization = (int)self->options[FMI_EST_NORMALIZATION].integer;
-    fmi_option_choice_name(&defs[FMI_EST_METHOD], r->method, r->method_name,
-                           sizeof r->method_name);
-    fmi_option_choice_name(&defs[FMI_EST_NORMALIZATION], r->normalization,
-                           r->normalization_name,
-                           sizeof r->normalization_name);
+  if (n > 0) {
+    memcpy(r->x1, x1, bytes);
+    memcpy(r->x2, x2, bytes);
   }
+  r->n = n;
+  r->method = (int)self->options[FMI_EST_METHOD].integer;
+  r->normalization = (int)self->options[FMI_EST_NORMALIZATION].integer;
+  fmi_option_choice_name(&defs[FMI_EST_METHOD], r->method, r->method_name,
+                         sizeof r->method_name);
+  fmi_option_choice_name(&defs[FMI_EST_NORMALIZATION], r->normalization,
+                         r->normalization_name, sizeof r->normalization_name);
   return r;
 }
 
 fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
                       const double *x2, fm_result **result)
 {
+  fmi_point_stats st1, st2;
   fm_result *r;
-  double *work = NULL;
   fm_status status;
   if (result)
     *result = NULL;
@@ -283,19 +276,14 @@ fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
     fmi_message_set(self->message, "fm_estimate: NULL argument");
     return FM_EINVAL;
   }
-  r = new_result(self, n);
+  r = new_result(self, n, x1, x2);
   if (!r) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  status = check_matches(self, r, x1, x2);
-  if (status == FM_OK && !(work = malloc(4 * n * sizeof *work))) {
-    fmi_message_set(self->message, "out of memory");
-    status = FM_ENOMEM;
-  }
+  status = check_matches(self, r, &st1, &st2);
   if (status == FM_OK)
-    status = run_method(self, r, x1, x2, work);
-  free(work);
+    status = run_method(self, r, &st1, &st2);
   if (status == FM_OK && fm_epipoles(r->F[0], r->e1, r->e2) != FM_OK) {
     fmi_message_set(self->message, "the estimate has rank below 2: the "
                     "matches are degenerate");
@@ -305,7 +293,6 @@ fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
     fm_result_free(r);
     return status;
   }
-  fill_residuals(r, x1, x2);
   *result = r;
   return FM_OK;
 }

@@ -105,6 +105,7 @@ struct fm_estimator {
 };
 
 struct fm_result {
+  double *x1, *x2;   /* copies of the matches (n x 2 each) */
   int method;        /* FMI_METHOD_* */
   int normalization; /* FMI_NORM_* */
   char method_name[32], normalization_name[32];
@@ -113,7 +114,6 @@ struct fm_result {
   double F[FM_MAX_SOLUTIONS][9];   /* F[0] is the estimate */
   double e1[3], e2[3];
   double kappa;
-  double *residuals; /* 3 n values: algebraic, symmetric, Sampson of F[0] */
 };
 
 /* The six option setters and getters of an object type that has members
@@ -194,23 +194,31 @@ fm_status fmi_lstsq(int m, int k, int nrhs, double *A, double *B,
 
 /* ---- normalisation of image coordinates (normalize.c), Sect. 3.2.5 ------ */
 
-/* T maps pixels to normalised coordinates; xn receives T x (n x 2). */
-fm_status fmi_normalize_points(int kind, size_t n, const double *x,
-                               double T[9], double *xn);
-/* Standard deviations of n points along their major and minor principal
- * axes: both zero when the points coincide, the minor one zero when they
- * are collinear. */
-void fmi_points_spread(size_t n, const double *x, double *spread_major,
+/* Centroid, 2x2 scatter (covariance: sxx, sxy, syy) and mean distance to
+ * the centroid of a point set, in two passes. */
+typedef struct fmi_point_stats {
+  double centroid[2];
+  double scatter[3];
+  double mean_distance;
+} fmi_point_stats;
+
+void fmi_point_stats_compute(size_t n, const double *x, fmi_point_stats *st);
+/* Standard deviations along the major and minor principal axes: both zero
+ * when the points coincide, the minor one zero when they are collinear. */
+void fmi_points_spread(const fmi_point_stats *st, double *spread_major,
                        double *spread_minor);
+/* T (pixels to normalised coordinates) of normalisation `kind`;
+ * FM_EDEGENERATE when the points do not allow it. */
+fm_status fmi_normalization(int kind, const fmi_point_stats *st, double T[9]);
 
 /* ---- design matrix and linear methods (linear.c) ------------------------- */
 
-/* Builds U_n for n matches (row i = u_i of eq. (8) in our convention,
- * u_i^T f = x2^T F x1 with f = F row-major) and reduces it by Householder QR
- * to the 9x9 upper-triangular R with ||U_n f|| = ||R f|| for every f.
- * R is column-major. */
-fm_status fmi_design_reduce(size_t n, const double *x1, const double *x2,
-                            double R[81]);
+/* Builds U_n for the n matches normalised by T1 and T2 (row i = u_i of
+ * eq. (8) in our convention, u_i^T f = x2^T F x1 with f = F row-major) and
+ * reduces it by Householder QR to the 9x9 upper-triangular R with
+ * ||U_n f|| = ||R f|| for every f. R is column-major. */
+void fmi_design_reduce(size_t n, const double *x1, const double *x2,
+                       const double T1[9], const double T2[9], double R[81]);
 /* Eigen analysis, Sect. 3.2.2: f = the right singular vector of the
  * smallest singular value (row 8 of Vt). */
 void fmi_eight_point(const double Vt[81], double F[9]);

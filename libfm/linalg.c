@@ -71,22 +71,29 @@ void fmi_skew(const double v[3], double S[9])
   S[6] = -v[1]; S[7] = v[0];  S[8] = 0;
 }
 
+/* Workspace for the small LAPACK calls below, on the stack: more than any
+ * of them asks for at these sizes, so that none allocates. */
+#define FMI_LAPACK_WORK 1024
+
 fm_status fmi_svd3(const double A[9], double U[9], double s[3], double Vt[9])
 {
-  double a[9], superb[2];
+  /* A row-major is A^T column-major. With A^T = U' S V'^T, A = V' S U'^T:
+   * LAPACK's U' buffer read row-major is our Vt, and its V'^T buffer read
+   * row-major is our U. No transposition needed. */
+  double a[9], work[FMI_LAPACK_WORK];
   memcpy(a, A, sizeof a);
-  if (LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'A', 'A', 3, 3, a, 3, s, U, 3, Vt, 3,
-                     superb) != 0)
+  if (LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', 3, 3, a, 3, s, Vt, 3, U,
+                          3, work, FMI_LAPACK_WORK) != 0)
     return FM_ENUMERIC;
   return FM_OK;
 }
 
 fm_status fmi_svd9(const double A[81], double s[9], double Vt[81])
 {
-  double a[81], superb[8];
+  double a[81], work[FMI_LAPACK_WORK];
   memcpy(a, A, sizeof a);
-  if (LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'N', 'A', 9, 9, a, 9, s, NULL, 1, Vt, 9,
-                     superb) != 0)
+  if (LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 9, 9, a, 9, s, NULL, 1,
+                          Vt, 9, work, FMI_LAPACK_WORK) != 0)
     return FM_ENUMERIC;
   return FM_OK;
 }
@@ -96,10 +103,11 @@ fm_status fmi_lstsq(int m, int k, int nrhs, double *A, double *B,
 {
   lapack_int jpvt[16] = {0};
   lapack_int r = 0;
-  if (k > 16 || m < k)
+  double work[FMI_LAPACK_WORK];
+  if (k > 16 || m < k || m > 16 || nrhs > 16)
     return FM_EINVAL;
-  if (LAPACKE_dgelsy(LAPACK_COL_MAJOR, m, k, nrhs, A, m, B, m, jpvt, rcond,
-                     &r) != 0)
+  if (LAPACKE_dgelsy_work(LAPACK_COL_MAJOR, m, k, nrhs, A, m, B, m, jpvt,
+                          rcond, &r, work, FMI_LAPACK_WORK) != 0)
     return FM_ENUMERIC;
   *rank = (int)r;
   return FM_OK;

@@ -4,8 +4,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <lapacke.h>
-
 #include "internal.h"
 
 /* Row u_i of eq. (8) in libfm's convention: u_i^T f = x2^T F x1 with f the
@@ -17,53 +15,73 @@ static void design_row(const double p1[2], const double p2[2], double u[9])
   u[6] = p1[0];         u[7] = p1[1];         u[8] = 1;
 }
 
-/* Rows of U_n appended to R per QR step: the buffer stays in cache. */
-#define FMI_QR_BLOCK 128
+/* Rows of U_n merged into R per QR step: the block stays in cache. */
+#define FMI_QR_BLOCK 64
 
-fm_status fmi_design_reduce(size_t n, const double *x1, const double *x2,
-                            double R[81])
+/* One step of a blocked Householder QR (TSQR): A is column-major with
+ * leading dimension ld; its rows 0..8 hold an upper-triangular R, its rows
+ * 9..9+b-1 new rows. Afterwards rows 0..8 hold the R of all of them and
+ * the new rows are zero. Column j's reflector touches only row j of R and
+ * the new rows, since R is zero below its diagonal. */
+static void householder_merge(double *A, int ld, int b)
 {
-  /* Stream U_n through a (9 + block) x 9 buffer: its first 9 rows hold the R
-   * of the rows so far, the next ones a block of new rows; a Householder QR
-   * of the buffer gives the R of both. Never U_n^T U_n, which would square
-   * the condition number. */
-  const lapack_int ld = 9 + FMI_QR_BLOCK;
-  double buf[(9 + FMI_QR_BLOCK) * 9], tau[9], u[9], work_size;
-  double *work;
-  lapack_int lwork;
+  int i, j, k;
+  for (j = 0; j < 9; j++) {
+    double *v = A + (size_t)ld * (size_t)j;
+    double tail = 0, x0 = v[j], norm, alpha, v0, vtv;
+    for (i = 9; i < 9 + b; i++)
+      tail += v[i] * v[i];
+    if (tail == 0)
+      continue; /* nothing below the diagonal to eliminate */
+    norm = sqrt(x0 * x0 + tail);
+    alpha = x0 > 0 ? -norm : norm; /* avoids cancellation in v0 */
+    v0 = x0 - alpha;
+    vtv = v0 * v0 + tail;
+    for (k = j + 1; k < 9; k++) {
+      double *c = A + (size_t)ld * (size_t)k, dot = v0 * c[j], f;
+      for (i = 9; i < 9 + b; i++)
+        dot += v[i] * c[i];
+      f = 2 * dot / vtv;
+      c[j] -= f * v0;
+      for (i = 9; i < 9 + b; i++)
+        c[i] -= f * v[i];
+    }
+    v[j] = alpha;
+    for (i = 9; i < 9 + b; i++)
+      v[i] = 0;
+  }
+}
+
+/* x' = T x for the affine part of a normalisation T. */
+static void apply_T(const double T[9], const double x[2], double out[2])
+{
+  out[0] = T[0] * x[0] + T[1] * x[1] + T[2];
+  out[1] = T[3] * x[0] + T[4] * x[1] + T[5];
+}
+
+void fmi_design_reduce(size_t n, const double *x1, const double *x2,
+                       const double T1[9], const double T2[9], double R[81])
+{
+  /* Never U_n^T U_n, which would square the condition number: stream U_n
+   * through a small buffer, merging each block of rows into R. */
+  enum { LD = 9 + FMI_QR_BLOCK };
+  double A[LD * 9] = {0}, u[9], p1[2], p2[2];
   size_t i = 0;
   int j, k;
-  if (LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, ld, 9, buf, ld, tau, &work_size,
-                          -1) != 0)
-    return FM_ENUMERIC;
-  lwork = (lapack_int)work_size;
-  if (!(work = malloc((size_t)lwork * sizeof *work)))
-    return FM_ENOMEM;
-  memset(buf, 0, sizeof buf);
-  do {
-    size_t rows = 0;
+  while (i < n) {
+    int rows = 0;
     for (; i < n && rows < FMI_QR_BLOCK; i++, rows++) {
-      design_row(&x1[2 * i], &x2[2 * i], u);
+      apply_T(T1, &x1[2 * i], p1);
+      apply_T(T2, &x2[2 * i], p2);
+      design_row(p1, p2, u);
       for (j = 0; j < 9; j++)
-        buf[9 + rows + (size_t)ld * (size_t)j] = u[j];
+        A[9 + rows + LD * j] = u[j];
     }
-    for (; rows < FMI_QR_BLOCK; rows++) /* pad the last block with zeros */
-      for (j = 0; j < 9; j++)
-        buf[9 + rows + (size_t)ld * (size_t)j] = 0;
-    if (LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, ld, 9, buf, ld, tau, work,
-                            lwork) != 0) {
-      free(work);
-      return FM_ENUMERIC;
-    }
-    for (j = 0; j < 9; j++) /* keep R: zero below its diagonal */
-      for (k = j + 1; k < 9; k++)
-        buf[k + ld * j] = 0;
-  } while (i < n);
-  free(work);
+    householder_merge(A, LD, rows);
+  }
   for (j = 0; j < 9; j++)
     for (k = 0; k < 9; k++)
-      R[k + 9 * j] = buf[k + ld * j];
-  return FM_OK;
+      R[k + 9 * j] = k <= j ? A[k + LD * j] : 0;
 }
 
 void fmi_eight_point(const double Vt[81], double F[9])

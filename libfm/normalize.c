@@ -1,35 +1,37 @@
-/* Normalisation of image coordinates before solving, Sect. 3.2.5. */
+/* Normalisation of image coordinates before solving, Sect. 3.2.5, and the
+ * point statistics it shares with the degeneracy checks. */
 #include <math.h>
 #include <string.h>
 
 #include "internal.h"
 
-/* Centroid and 2x2 scatter (covariance) of n points. */
-static void centroid_and_scatter(size_t n, const double *x, double c[2],
-                                 double S[3] /* sxx, sxy, syy */)
+void fmi_point_stats_compute(size_t n, const double *x, fmi_point_stats *st)
 {
+  double cx = 0, cy = 0, sxx = 0, sxy = 0, syy = 0, dist = 0;
   size_t i;
-  c[0] = c[1] = 0;
   for (i = 0; i < n; i++) {
-    c[0] += x[2 * i];
-    c[1] += x[2 * i + 1];
+    cx += x[2 * i];
+    cy += x[2 * i + 1];
   }
-  c[0] /= (double)n;
-  c[1] /= (double)n;
-  S[0] = S[1] = S[2] = 0;
+  cx /= (double)n;
+  cy /= (double)n;
   for (i = 0; i < n; i++) {
-    double dx = x[2 * i] - c[0], dy = x[2 * i + 1] - c[1];
-    S[0] += dx * dx;
-    S[1] += dx * dy;
-    S[2] += dy * dy;
+    double dx = x[2 * i] - cx, dy = x[2 * i + 1] - cy;
+    sxx += dx * dx;
+    sxy += dx * dy;
+    syy += dy * dy;
+    dist += sqrt(dx * dx + dy * dy);
   }
-  S[0] /= (double)n;
-  S[1] /= (double)n;
-  S[2] /= (double)n;
+  st->centroid[0] = cx;
+  st->centroid[1] = cy;
+  st->scatter[0] = sxx / (double)n;
+  st->scatter[1] = sxy / (double)n;
+  st->scatter[2] = syy / (double)n;
+  st->mean_distance = dist / (double)n;
 }
 
 /* Eigen-decomposition of the symmetric 2x2 [[a, b], [b, d]]: l0 >= l1 and a
- * unit eigenvector (v0x, v0y) of l0. */
+ * unit eigenvector v0 of l0. */
 static void sym2_eigen(const double S[3], double *l0, double *l1, double v0[2])
 {
   double a = S[0], b = S[1], d = S[2];
@@ -41,43 +43,37 @@ static void sym2_eigen(const double S[3], double *l0, double *l1, double v0[2])
   v0[1] = sin(theta);
 }
 
-void fmi_points_spread(size_t n, const double *x, double *spread_major,
+void fmi_points_spread(const fmi_point_stats *st, double *spread_major,
                        double *spread_minor)
 {
-  double c[2], S[3], v[2], l0, l1;
-  centroid_and_scatter(n, x, c, S);
-  sym2_eigen(S, &l0, &l1, v);
+  double v[2], l0, l1;
+  sym2_eigen(st->scatter, &l0, &l1, v);
   *spread_major = sqrt(l0 > 0 ? l0 : 0);
   *spread_minor = sqrt(l1 > 0 ? l1 : 0);
 }
 
 /* Hartley's isotropic scaling: centroid to the origin, mean distance to the
  * origin sqrt(2). */
-static fm_status isotropic(size_t n, const double *x, double T[9])
+static fm_status isotropic(const fmi_point_stats *st, double T[9])
 {
-  double c[2], S[3], mean_dist = 0, s;
-  size_t i;
-  centroid_and_scatter(n, x, c, S);
-  for (i = 0; i < n; i++)
-    mean_dist += hypot(x[2 * i] - c[0], x[2 * i + 1] - c[1]);
-  mean_dist /= (double)n;
-  if (!(mean_dist > 0))
+  double s;
+  if (!(st->mean_distance > 0) || !isfinite(st->mean_distance))
     return FM_EDEGENERATE;
-  s = sqrt(2.0) / mean_dist;
-  T[0] = s; T[1] = 0; T[2] = -s * c[0];
-  T[3] = 0; T[4] = s; T[5] = -s * c[1];
+  s = sqrt(2.0) / st->mean_distance;
+  T[0] = s; T[1] = 0; T[2] = -s * st->centroid[0];
+  T[3] = 0; T[4] = s; T[5] = -s * st->centroid[1];
   T[6] = 0; T[7] = 0; T[8] = 1;
   return FM_OK;
 }
 
 /* The affine variant: centroid to the origin and both principal moments
  * equal to one, T = [S^-1/2, -S^-1/2 c; 0 0 1] with S the scatter matrix. */
-static fm_status affine(size_t n, const double *x, double T[9])
+static fm_status affine(const fmi_point_stats *st, double T[9])
 {
-  double c[2], S[3], v[2], l0, l1, W[4], a, b;
-  centroid_and_scatter(n, x, c, S);
-  sym2_eigen(S, &l0, &l1, v);
-  if (!(l1 > 0) || !(l0 > 0))
+  const double *c = st->centroid;
+  double v[2], l0, l1, W[4], a, b;
+  sym2_eigen(st->scatter, &l0, &l1, v);
+  if (!(l1 > 0) || !(l0 > 0) || !isfinite(l0))
     return FM_EDEGENERATE;
   a = 1 / sqrt(l0);
   b = 1 / sqrt(l1);
@@ -92,24 +88,13 @@ static fm_status affine(size_t n, const double *x, double T[9])
   return FM_OK;
 }
 
-fm_status fmi_normalize_points(int kind, size_t n, const double *x,
-                               double T[9], double *xn)
+fm_status fmi_normalization(int kind, const fmi_point_stats *st, double T[9])
 {
   static const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  fm_status s = FM_OK;
-  size_t i;
   switch (kind) {
-  case FMI_NORM_NONE: memcpy(T, identity, sizeof identity); break;
-  case FMI_NORM_ISOTROPIC: s = isotropic(n, x, T); break;
-  case FMI_NORM_AFFINE: s = affine(n, x, T); break;
-  default: return FM_EINVAL;
+  case FMI_NORM_NONE: memcpy(T, identity, sizeof identity); return FM_OK;
+  case FMI_NORM_ISOTROPIC: return isotropic(st, T);
+  case FMI_NORM_AFFINE: return affine(st, T);
   }
-  if (s != FM_OK)
-    return s;
-  for (i = 0; i < n; i++) {
-    double u = x[2 * i], v = x[2 * i + 1];
-    xn[2 * i] = T[0] * u + T[1] * v + T[2];
-    xn[2 * i + 1] = T[3] * u + T[4] * v + T[5];
-  }
-  return FM_OK;
+  return FM_EINVAL;
 }

@@ -9,7 +9,8 @@ void fm_result_free(fm_result *self)
 {
   if (!self)
     return;
-  free(self->residuals);
+  free(self->x1);
+  free(self->x2);
   free(self);
 }
 
@@ -38,23 +39,32 @@ void fm_result_get_epipoles(const fm_result *self, double e1[3], double e2[3])
 
 size_t fm_result_match_count(const fm_result *self) { return self->n; }
 
-static const double *residuals_of(const fm_result *self, fm_distance d)
+/* Distance of match i under the estimate; the set of kinds was checked. */
+static double residual(const fm_result *self, fm_distance d, size_t i)
 {
+  const double *p1 = &self->x1[2 * i], *p2 = &self->x2[2 * i];
   switch (d) {
-  case FM_DISTANCE_ALGEBRAIC: return self->residuals;
-  case FM_DISTANCE_SYMMETRIC: return self->residuals + self->n;
-  case FM_DISTANCE_SAMPSON: return self->residuals + 2 * self->n;
+  case FM_DISTANCE_ALGEBRAIC: return fmi_algebraic(self->F[0], p1, p2);
+  case FM_DISTANCE_SYMMETRIC: return fmi_symmetric(self->F[0], p1, p2);
+  case FM_DISTANCE_SAMPSON: break;
   }
-  return NULL;
+  return fmi_sampson(self->F[0], p1, p2);
+}
+
+static int valid_distance(fm_distance d)
+{
+  return d == FM_DISTANCE_ALGEBRAIC || d == FM_DISTANCE_SYMMETRIC ||
+         d == FM_DISTANCE_SAMPSON;
 }
 
 fm_status fm_result_get_residuals(const fm_result *self, fm_distance distance,
                                   double *out)
 {
-  const double *d;
-  if (!self || !out || !(d = residuals_of(self, distance)))
+  size_t i;
+  if (!self || !out || !valid_distance(distance))
     return FM_EINVAL;
-  memcpy(out, d, self->n * sizeof *out);
+  for (i = 0; i < self->n; i++)
+    out[i] = residual(self, distance, i);
   return FM_OK;
 }
 
@@ -62,13 +72,12 @@ fm_status fm_result_residual_stats(const fm_result *self,
                                    fm_distance distance, double *mean,
                                    double *rms, double *max)
 {
-  const double *d;
   double sum = 0, sum2 = 0, big = 0;
   size_t i;
-  if (!self || !(d = residuals_of(self, distance)))
+  if (!self || !valid_distance(distance))
     return FM_EINVAL;
   for (i = 0; i < self->n; i++) {
-    double a = fabs(d[i]);
+    double a = fabs(residual(self, distance, i));
     sum += a;
     sum2 += a * a;
     if (a > big)

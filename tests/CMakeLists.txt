@@ -1,7 +1,8 @@
 # C unit tests: each program links the static library (so that it may use
 # internals) and exits non-zero on a failed check.
 set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
-    test_cubic test_synth test_noise test_threads)
+    test_cubic test_synth test_noise test_threads
+    test_qr)
 add_library(fm_test_support STATIC scenes.c)
 target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
 
@@ -13,6 +14,7 @@ foreach(t ${FM_C_TESTS})
   add_test(NAME ${t} COMMAND ${t})
 endforeach()
 
+target_link_libraries(test_qr PRIVATE PkgConfig::FM_LAPACKE)
 find_package(Threads REQUIRED)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 

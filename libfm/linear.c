@@ -16,38 +16,49 @@ static void design_row(const double p1[2], const double p2[2], double u[9])
 }
 
 /* Rows of U_n merged into R per QR step: the block stays in cache. */
-#define FMI_QR_BLOCK 64
+#define FMI_QR_BLOCK 32
+
+enum { FMI_QR_LD = 9 + FMI_QR_BLOCK };
+
+/* Applies the reflector I - 2 w w^T / (w^T w), w = (v0 at row j, v over the
+ * block rows), to column c. restrict and the fixed block length let
+ * compilers vectorise the loops. */
+static void reflect(const double *restrict v, double v0, double vtv, int j,
+                    double *restrict c)
+{
+  double dot = v0 * c[j], f;
+  int i;
+  for (i = 9; i < FMI_QR_LD; i++)
+    dot += v[i] * c[i];
+  f = 2 * dot / vtv;
+  c[j] -= f * v0;
+  for (i = 9; i < FMI_QR_LD; i++)
+    c[i] -= f * v[i];
+}
 
 /* One step of a blocked Householder QR (TSQR): A is column-major with
- * leading dimension ld; its rows 0..8 hold an upper-triangular R, its rows
- * 9..9+b-1 new rows. Afterwards rows 0..8 hold the R of all of them and
- * the new rows are zero. Column j's reflector touches only row j of R and
- * the new rows, since R is zero below its diagonal. */
-static void householder_merge(double *A, int ld, int b)
+ * leading dimension FMI_QR_LD; its rows 0..8 hold an upper-triangular R, the
+ * next FMI_QR_BLOCK rows new rows (zero rows where there are fewer).
+ * Afterwards rows 0..8 hold the R of all of them and the new rows are zero.
+ * Column j's reflector touches only row j of R and the new rows, since R is
+ * zero below its diagonal. */
+static void householder_merge(double *A)
 {
   int i, j, k;
   for (j = 0; j < 9; j++) {
-    double *v = A + (size_t)ld * (size_t)j;
-    double tail = 0, x0 = v[j], norm, alpha, v0, vtv;
-    for (i = 9; i < 9 + b; i++)
+    double *v = A + FMI_QR_LD * j;
+    double tail = 0, x0 = v[j], norm, alpha, v0;
+    for (i = 9; i < FMI_QR_LD; i++)
       tail += v[i] * v[i];
     if (tail == 0)
       continue; /* nothing below the diagonal to eliminate */
     norm = sqrt(x0 * x0 + tail);
     alpha = x0 > 0 ? -norm : norm; /* avoids cancellation in v0 */
     v0 = x0 - alpha;
-    vtv = v0 * v0 + tail;
-    for (k = j + 1; k < 9; k++) {
-      double *c = A + (size_t)ld * (size_t)k, dot = v0 * c[j], f;
-      for (i = 9; i < 9 + b; i++)
-        dot += v[i] * c[i];
-      f = 2 * dot / vtv;
-      c[j] -= f * v0;
-      for (i = 9; i < 9 + b; i++)
-        c[i] -= f * v[i];
-    }
+    for (k = j + 1; k < 9; k++)
+      reflect(v, v0, v0 * v0 + tail, j, A + FMI_QR_LD * k);
     v[j] = alpha;
-    for (i = 9; i < 9 + b; i++)
+    for (i = 9; i < FMI_QR_LD; i++)
       v[i] = 0;
   }
 }
@@ -64,7 +75,7 @@ void fmi_design_reduce(size_t n, const double *x1, const double *x2,
 {
   /* Never U_n^T U_n, which would square the condition number: stream U_n
    * through a small buffer, merging each block of rows into R. */
-  enum { LD = 9 + FMI_QR_BLOCK };
+  enum { LD = FMI_QR_LD };
   double A[LD * 9] = {0}, u[9], p1[2], p2[2];
   size_t i = 0;
   int j, k;
@@ -77,7 +88,10 @@ void fmi_design_reduce(size_t n, const double *x1, const double *x2,
       for (j = 0; j < 9; j++)
         A[9 + rows + LD * j] = u[j];
     }
-    householder_merge(A, LD, rows);
+    for (; rows < FMI_QR_BLOCK; rows++) /* zero rows change nothing */
+      for (j = 0; j < 9; j++)
+        A[9 + rows + LD * j] = 0;
+    householder_merge(A);
   }
   for (j = 0; j < 9; j++)
     for (k = 0; k < 9; k++)

@@ -1,6 +1,7 @@
 /* fm_estimate: checks the matches, normalises them, runs the chosen linear
  * method and packs the result. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -23,7 +24,8 @@ static int compare_rows4(const void *a, const void *b)
  * of memory. */
 static size_t count_distinct(size_t n, const double *x1, const double *x2)
 {
-  double *rows = malloc(4 * n * sizeof *rows);
+  double *rows = n <= SIZE_MAX / (4 * sizeof *rows)
+                     ? malloc(4 * n * sizeof *rows) : NULL;
   size_t i, distinct = 0;
   if (!rows)
     return 0;
@@ -238,7 +240,10 @@ static fm_result *new_result(const fm_estimator *self, size_t n,
 {
   size_t count, bytes = 2 * n * sizeof(double);
   const fmi_option_def *defs = fmi_options_table(FM_TABLE_ESTIMATOR, &count);
-  fm_result *r = calloc(1, sizeof *r);
+  fm_result *r;
+  if (n > SIZE_MAX / (2 * sizeof(double)))
+    return NULL; /* reported as out of memory */
+  r = calloc(1, sizeof *r);
   if (!r)
     return NULL;
   r->x1 = malloc(bytes ? bytes : 1);

@@ -104,6 +104,9 @@ FM_API fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
 
 /* ---- get results -------------------------------------------------------- */
 
+/* The getters accept a NULL result: they then write nothing and return 0,
+ * "", NaN or FM_EINVAL. */
+
 /* Frees the result; NULL is a no-op. */
 FM_API void fm_result_free(fm_result *self);
 

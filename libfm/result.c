@@ -16,10 +16,14 @@ void fm_result_free(fm_result *self)
 
 void fm_result_get_F(const fm_result *self, double F[9])
 {
-  memcpy(F, self->F[0], 9 * sizeof *F);
+  if (self && F)
+    memcpy(F, self->F[0], 9 * sizeof *F);
 }
 
-int fm_result_solution_count(const fm_result *self) { return self->count; }
+int fm_result_solution_count(const fm_result *self)
+{
+  return self ? self->count : 0;
+}
 
 fm_status fm_result_get_solution(const fm_result *self, int k, double F[9])
 {
@@ -31,13 +35,16 @@ fm_status fm_result_get_solution(const fm_result *self, int k, double F[9])
 
 void fm_result_get_epipoles(const fm_result *self, double e1[3], double e2[3])
 {
-  if (e1)
+  if (self && e1)
     memcpy(e1, self->e1, 3 * sizeof *e1);
-  if (e2)
+  if (self && e2)
     memcpy(e2, self->e2, 3 * sizeof *e2);
 }
 
-size_t fm_result_match_count(const fm_result *self) { return self->n; }
+size_t fm_result_match_count(const fm_result *self)
+{
+  return self ? self->n : 0;
+}
 
 /* Distance of match i under the estimate; the set of kinds was checked. */
 static double residual(const fm_result *self, fm_distance d, size_t i)
@@ -94,15 +101,15 @@ fm_status fm_result_residual_stats(const fm_result *self,
 
 double fm_result_condition_number(const fm_result *self)
 {
-  return self->kappa;
+  return self ? self->kappa : NAN;
 }
 
 const char *fm_result_method(const fm_result *self)
 {
-  return self->method_name;
+  return self ? self->method_name : "";
 }
 
 const char *fm_result_normalization(const fm_result *self)
 {
-  return self->normalization_name;
+  return self ? self->normalization_name : "";
 }

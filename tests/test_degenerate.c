@@ -1,5 +1,7 @@
 /* Bad input never crashes and never yields an F: each class of bad data
  * gets its status and a message, and the estimator stays usable. */
+#include <stdint.h>
+
 #include "test.h"
 #include "scenes.h"
 
@@ -134,9 +136,28 @@ static void null_arguments(void)
     CHECK(F_distance(s.F, G) < 1e-9);
   }
   fm_result_free(r);
+  /* A count whose arrays could never be allocated is out of memory, and
+   * nothing is read. */
+  CHECK_STATUS(fm_estimate(e, SIZE_MAX / 4, s.x1, s.x2, &r), FM_ENOMEM);
+  CHECK(r == NULL);
   fm_estimator_free(e);
   fm_estimator_free(NULL);
   fm_result_free(NULL);
+  /* Getters on a NULL result write nothing and say so. */
+  {
+    double G[9] = {7}, e1[3] = {7};
+    fm_result_get_F(NULL, G);
+    fm_result_get_epipoles(NULL, e1, NULL);
+    CHECK(G[0] == 7 && e1[0] == 7);
+    CHECK(fm_result_solution_count(NULL) == 0);
+    CHECK(fm_result_match_count(NULL) == 0);
+    CHECK(isnan(fm_result_condition_number(NULL)));
+    CHECK(strcmp(fm_result_method(NULL), "") == 0);
+    CHECK_STATUS(fm_result_get_residuals(NULL, FM_DISTANCE_SAMPSON, G),
+                 FM_EINVAL);
+    CHECK_STATUS(fm_result_residual_stats(NULL, FM_DISTANCE_SAMPSON, G, G, G),
+                 FM_EINVAL);
+  }
   CHECK(strlen(fm_estimator_message(NULL)) > 0);
 }
 

@@ -19,6 +19,11 @@ option(FM_BUILD_TESTS "Build the tests (CTest)" ON)
 option(FM_BUILD_BENCH "Build the benchmarks" ON)
 option(FM_WERROR "Treat compiler warnings as errors" OFF)
 option(FM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(FM_BUILD_OCTAVE AUTO CACHE STRING
+    "Build the Octave/MATLAB MEX front end: ON, OFF or AUTO (when found)")
+set_property(CACHE FM_BUILD_OCTAVE PROPERTY STRINGS AUTO ON OFF)
+set(FM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/kusvod2" CACHE PATH
+    "Folder of the kusvod2 correspondence sets (tests skip without it)")
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -44,4 +49,8 @@ endif()
 if(FM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# Not with the sanitizers: Octave cannot load an instrumented library.
+if(NOT FM_BUILD_OCTAVE STREQUAL "OFF" AND NOT FM_SANITIZE)
+  add_subdirectory(octave)
 endif()

@@ -19,8 +19,6 @@ find_package(Threads REQUIRED)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 # Real data from the shared folder beside the checkout; skipped without it.
-set(FM_TEST_DATA "${PROJECT_SOURCE_DIR}/../shared/data/kusvod2" CACHE PATH
-    "Folder of the kusvod2 correspondence sets (tests skip without it)")
 add_executable(test_realdata test_realdata.c)
 target_link_libraries(test_realdata PRIVATE fmatrix fm_warnings)
 add_test(NAME test_realdata COMMAND test_realdata ${FM_TEST_DATA})

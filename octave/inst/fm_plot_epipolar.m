@@ -1,0 +1,119 @@
+% FM_PLOT_EPIPOLAR  Draw two images with matches and their epipolar lines.
+%
+% SYNOPSIS
+%   h = fm_plot_epipolar (I1, I2, x1, x2, F)
+%   h = fm_plot_epipolar (I1, I2, x1, x2, F, inlier)
+%
+% DESCRIPTION
+%   Draws image 1 and image 2 side by side in the current figure: on image
+%   1 the points x1 and their epipolar lines F' * x2, on image 2 the points
+%   x2 and the lines F * x1 (convention x2' * F * x1 = 0), each line clipped
+%   to its image. I1 and I2 are grey or RGB images (any class imshow takes);
+%   x1, x2 are n-by-2 pixel coordinates with (1, 1) the centre of the top
+%   left pixel. With the n-by-1 logical `inlier`, inliers are drawn in
+%   green and outliers in red. h holds the two axes.
+%
+% OPTIONS
+%   None.
+%
+% ERRORS
+%   fmatrix:invalidInput (sizes that do not agree).
+%
+% EXAMPLE
+%   graphics_toolkit ('gnuplot');
+%   f = figure ('visible', 'off');
+%   fm_plot_epipolar (I1, I2, x1, x2, fm_estimate (x1, x2));
+%   print (f, '-dpng', 'epipolar.png');
+%
+% SEE ALSO
+%   fm_epipolar_lines, fm_estimate
+
+function h = fm_plot_epipolar (I1, I2, x1, x2, F, inlier)
+  if (nargin < 5 || nargin > 6)
+    print_usage ();
+  end
+  n = rows (x1);
+  if (nargin < 6)
+    inlier = true (n, 1);
+  end
+  if (columns (x1) != 2 || ! isequal (size (x1), size (x2))
+      || numel (inlier) != n)
+    error ('fmatrix:invalidInput', ...
+           'fm_plot_epipolar: x1 and x2 must be n-by-2 and inlier n-by-1');
+  end
+  inlier = logical (inlier(:));
+  h(1) = subplot (1, 2, 1);
+  draw_view (I1, x1, fm_epipolar_lines (F, x2, 2), inlier);
+  title ('image 1: x1 and lines F^T x2');
+  h(2) = subplot (1, 2, 2);
+  draw_view (I2, x2, fm_epipolar_lines (F, x1, 1), inlier);
+  title ('image 2: x2 and lines F x1');
+end
+
+function draw_view (I, x, lines, inlier)
+  imshow (I);
+  hold on;
+  [height, width] = deal (rows (I), columns (I));
+  colours = {[0.9 0.1 0.1], [0.1 0.8 0.2]};   % outlier, inlier
+  for k = 1:rows (x)
+    c = colours{inlier(k) + 1};
+    seg = clip_line (lines(k,:), width, height);
+    if (! isempty (seg))
+      plot (seg(:,1), seg(:,2), '-', 'color', c, 'linewidth', 1);
+    end
+    plot (x(k,1), x(k,2), 'o', 'color', c, 'markersize', 4);
+  end
+  hold off;
+end
+
+% The part of the line a*u + b*v + c = 0 inside the image [0.5, w + 0.5] x
+% [0.5, h + 0.5], as two rows [u v], or [] when it misses the image.
+function seg = clip_line (l, w, h)
+  pts = zeros (0, 2);
+  lo = 0.5; hiu = w + 0.5; hiv = h + 0.5;
+  if (abs (l(2)) > eps)   % crossings of the left and right borders
+    for u = [lo, hiu]
+      v = -(l(1) * u + l(3)) / l(2);
+      if (v >= lo && v <= hiv)
+        pts(end+1,:) = [u v];
+      end
+    end
+  end
+  if (abs (l(1)) > eps)   % crossings of the top and bottom borders
+    for v = [lo, hiv]
+      u = -(l(2) * v + l(3)) / l(1);
+      if (u >= lo && u <= hiu)
+        pts(end+1,:) = [u v];
+      end
+    end
+  end
+  if (rows (pts) < 2)
+    seg = [];
+  else
+    [~, i] = max (pts * [l(2); -l(1)]);   % the two extremes along the line
+    [~, j] = min (pts * [l(2); -l(1)]);
+    seg = pts([j i],:);
+  end
+end
+
+%!test
+%! % Each drawn segment lies on its epipolar line and ends on the borders.
+%! [x1, x2, F] = fm_synth ('N', 6, 'Seed', 1);
+%! f = figure ('visible', 'off');
+%! unwind_protect
+%!   h = fm_plot_epipolar (zeros (480, 640), zeros (480, 640), x1, x2, F);
+%!   L = fm_epipolar_lines (F, x1, 1);
+%!   kids = findobj (h(2), 'type', 'line');
+%!   segs = kids(strcmp (get (kids, 'linestyle'), '-'));
+%!   assert (numel (segs), 6);
+%!   for k = 1:6
+%!     u = get (segs(k), 'xdata'); v = get (segs(k), 'ydata');
+%!     assert (all (u >= 0.5 - 1e-9 & u <= 640.5 + 1e-9 & v >= 0.5 - 1e-9 & v <= 480.5 + 1e-9));
+%!     % both ends on one and the same epipolar line
+%!     assert (min (max (abs (L * [u(:)'; v(:)'; 1 1]), [], 2)) < 1e-9);
+%!   end
+%! unwind_protect_cleanup
+%!   close (f);
+%! end_unwind_protect
+
+%!error id=fmatrix:invalidInput fm_plot_epipolar (zeros (5), zeros (5), [1 2], [1 2; 3 4], eye (3))

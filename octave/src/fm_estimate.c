@@ -1,0 +1,146 @@
+/* [F, solutions, info] = fm_estimate (x1, x2, name, value, ...) */
+#include <stdio.h>
+
+#include "fm_mex.h"
+
+static const char *const fn = "fm_estimate";
+
+static mxArray *stats_struct(const fm_result *r, fm_distance d)
+{
+  static const char *fields[] = {"mean", "rms", "max", "per_match"};
+  mxArray *s = mxCreateStructMatrix(1, 1, 4, fields);
+  size_t n = fm_result_match_count(r);
+  double mean, rms, max;
+  mxArray *per = mxCreateDoubleMatrix(n, 1, mxREAL);
+  fm_result_residual_stats(r, d, &mean, &rms, &max);
+  fm_result_get_residuals(r, d, mxGetPr(per));
+  mxSetField(s, 0, "mean", mxCreateDoubleScalar(mean));
+  mxSetField(s, 0, "rms", mxCreateDoubleScalar(rms));
+  mxSetField(s, 0, "max", mxCreateDoubleScalar(max));
+  mxSetField(s, 0, "per_match", per);
+  return s;
+}
+
+/* The same fields as `fmatrix --json`. */
+static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
+{
+  static const char *fields[] = {"method", "normalization", "seed", "n",
+                                 "epipoles", "condition_number", "residuals",
+                                 "options"};
+  static const char *epipole_fields[] = {"image1", "image2"};
+  static const char *residual_fields[] = {"algebraic", "symmetric",
+                                          "sampson"};
+  mxArray *info = mxCreateStructMatrix(1, 1, 8, fields);
+  mxArray *ep = mxCreateStructMatrix(1, 1, 2, epipole_fields);
+  mxArray *res = mxCreateStructMatrix(1, 1, 3, residual_fields);
+  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
+  const char **names = mxMalloc(count * sizeof *names);
+  mxArray *opts;
+  double e1[3], e2[3];
+  long long seed = 0;
+  for (i = 0; i < count; i++)
+    names[i] = fm_options_name(FM_TABLE_ESTIMATOR, i);
+  fm_estimator_get_int(e, "seed", &seed);
+  fm_result_get_epipoles(r, e1, e2);
+  mxSetField(ep, 0, "image1", fmx_create_column(e1, 3));
+  mxSetField(ep, 0, "image2", fmx_create_column(e2, 3));
+  mxSetField(res, 0, "algebraic", stats_struct(r, FM_DISTANCE_ALGEBRAIC));
+  mxSetField(res, 0, "symmetric", stats_struct(r, FM_DISTANCE_SYMMETRIC));
+  mxSetField(res, 0, "sampson", stats_struct(r, FM_DISTANCE_SAMPSON));
+  /* Options by their table names; '-' is not allowed in a field name. */
+  opts = mxCreateStructMatrix(1, 1, 0, NULL);
+  for (i = 0; i < count; i++) {
+    char field[64], value[64], *p;
+    long long flag = 0;
+    double number = 0;
+    int k;
+    snprintf(field, sizeof field, "%s", names[i]);
+    for (p = field; *p; p++)
+      if (*p == '-')
+        *p = '_';
+    k = mxAddField(opts, field);
+    switch (fm_options_type(FM_TABLE_ESTIMATOR, i)) {
+    case FM_OPTION_CHOICE:
+      fm_estimator_get_string(e, names[i], value, sizeof value);
+      mxSetFieldByNumber(opts, 0, k, mxCreateString(value));
+      break;
+    case FM_OPTION_BOOL:
+      fm_estimator_get_int(e, names[i], &flag);
+      mxSetFieldByNumber(opts, 0, k, mxCreateLogicalScalar(flag != 0));
+      break;
+    default:
+      fm_estimator_get_double(e, names[i], &number);
+      mxSetFieldByNumber(opts, 0, k, mxCreateDoubleScalar(number));
+      break;
+    }
+  }
+  mxSetField(info, 0, "method", mxCreateString(fm_result_method(r)));
+  mxSetField(info, 0, "normalization",
+             mxCreateString(fm_result_normalization(r)));
+  mxSetField(info, 0, "seed", mxCreateDoubleScalar((double)seed));
+  mxSetField(info, 0, "n", mxCreateDoubleScalar((double)fm_result_match_count(r)));
+  mxSetField(info, 0, "epipoles", ep);
+  mxSetField(info, 0, "condition_number",
+             mxCreateDoubleScalar(fm_result_condition_number(r)));
+  mxSetField(info, 0, "residuals", res);
+  mxSetField(info, 0, "options", opts);
+  return info;
+}
+
+/* 3 x 3 x k array of the solutions. */
+static mxArray *solutions_array(const fm_result *r)
+{
+  mwSize dims[3] = {3, 3, 0};
+  mxArray *a;
+  double *out;
+  int k, i, j, count = fm_result_solution_count(r);
+  dims[2] = (mwSize)count;
+  a = mxCreateNumericArray(3, dims, mxDOUBLE_CLASS, mxREAL);
+  out = mxGetPr(a);
+  for (k = 0; k < count; k++) {
+    double F[9];
+    fm_result_get_solution(r, k, F);
+    for (i = 0; i < 3; i++)
+      for (j = 0; j < 3; j++)
+        out[9 * k + i + 3 * j] = F[3 * i + j];
+  }
+  return a;
+}
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+  size_t n1, n2;
+  double *x1, *x2, F[9];
+  fm_estimator *e;
+  fm_result *r = NULL;
+  fmx_options_target target;
+  fmx_error err;
+  fm_status status;
+  fmx_check_nargs(fn, nrhs, 2, -1, nlhs, 3,
+                  "[F, solutions, info] = fm_estimate (x1, x2, name, value, ...)");
+  x1 = fmx_points(prhs[0], "x1", &n1);
+  x2 = fmx_points(prhs[1], "x2", &n2);
+  if (n1 != n2)
+    fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  if (!(e = fm_estimator_new()))
+    fmx_fail("outOfMemory", "out of memory");
+  target = fmx_estimator_target(e);
+  if (!fmx_apply_options(&target, nrhs - 2, prhs + 2, &err)) {
+    fm_estimator_free(e);
+    fmx_raise(&err);
+  }
+  status = fm_estimate(e, n1, x1, x2, &r);
+  if (status != FM_OK) {
+    fmx_status_error(&err, status, fm_estimator_message(e));
+    fm_estimator_free(e);
+    fmx_raise(&err);
+  }
+  fm_result_get_F(r, F);
+  plhs[0] = fmx_create_matrix(F, 3, 3);
+  if (nlhs > 1)
+    plhs[1] = solutions_array(r);
+  if (nlhs > 2)
+    plhs[2] = info_struct(e, r);
+  fm_result_free(r);
+  fm_estimator_free(e);
+}

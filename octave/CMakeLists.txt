@@ -77,4 +77,14 @@ if(FM_BUILD_TESTS)
       WORKING_DIRECTORY ${out})
   endforeach()
   set_tests_properties(octave_test_plot_png PROPERTIES SKIP_RETURN_CODE 77)
+  # The package: built, then installed with pkg install against an installed
+  # libfmatrix.
+  add_test(NAME octave_package_build
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target fm_octave_package)
+  add_test(NAME octave_package_install
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/octave_package_test.sh
+            ${PROJECT_BINARY_DIR}
+            ${out}/package/fmatrix-${PROJECT_VERSION}.tar.gz)
+  set_tests_properties(octave_package_build PROPERTIES FIXTURES_SETUP octave_tarball)
+  set_tests_properties(octave_package_install PROPERTIES FIXTURES_REQUIRED octave_tarball)
 endif()

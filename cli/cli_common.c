@@ -195,6 +195,20 @@ int cli_parse_table_option(const char *prog, fm_option_table table,
   return 1;
 }
 
+int cli_standard_flag(const char *prog, const char *arg,
+                      void (*usage)(FILE *out))
+{
+  if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+    usage(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(arg, "--version") == 0) {
+    printf("%s (libfm) %s\n", prog, fm_version_string());
+    return CLI_EXIT_OK;
+  }
+  return -1;
+}
+
 /* Writes text word-wrapped to lines of at most `width` columns, each
  * indented by `indent` spaces. */
 static void print_wrapped(FILE *out, const char *text, int indent, int width)

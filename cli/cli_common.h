@@ -51,6 +51,12 @@ int cli_parse_table_option(const char *prog, fm_option_table table,
                            cli_messenger message, int argc, char **argv,
                            int *i);
 
+/* The flags every tool has: for "--help" or "-h" prints usage to stdout,
+ * for "--version" the version, and returns CLI_EXIT_OK; returns -1 for any
+ * other argument. */
+int cli_standard_flag(const char *prog, const char *arg,
+                      void (*usage)(FILE *out));
+
 /* Writes the options of table as help text. */
 void cli_print_table_help(FILE *out, fm_option_table table);
 

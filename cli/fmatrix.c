@@ -65,13 +65,9 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
       return CLI_EXIT_USAGE;
     if (got > 0)
       continue;
-    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-      usage(stdout);
-      return CLI_EXIT_OK;
-    } else if (strcmp(arg, "--version") == 0) {
-      printf("fmatrix (libfm) %s\n", fm_version_string());
-      return CLI_EXIT_OK;
-    } else if (strcmp(arg, "--json") == 0) {
+    if ((got = cli_standard_flag(prog, arg, usage)) >= 0)
+      return got;
+    if (strcmp(arg, "--json") == 0) {
       opts->json = 1;
     } else if (strcmp(arg, "--verbose") == 0) {
       opts->verbose = 1;

@@ -50,13 +50,9 @@ static int parse_args(int argc, char **argv, fm_synth *s, run_options *opts)
       return CLI_EXIT_USAGE;
     if (got > 0)
       continue;
-    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-      usage(stdout);
-      return CLI_EXIT_OK;
-    } else if (strcmp(arg, "--version") == 0) {
-      printf("fmsynth (libfm) %s\n", fm_version_string());
-      return CLI_EXIT_OK;
-    } else if ((strcmp(arg, "--F") == 0 || strcmp(arg, "--mask") == 0) &&
+    if ((got = cli_standard_flag(prog, arg, usage)) >= 0)
+      return got;
+    if ((strcmp(arg, "--F") == 0 || strcmp(arg, "--mask") == 0) &&
                i + 1 < argc) {
       *(arg[2] == 'F' ? &opts->F_path : &opts->mask_path) = argv[++i];
     } else if (strcmp(arg, "--F") == 0 || strcmp(arg, "--mask") == 0) {

@@ -224,6 +224,10 @@ void fmi_design_reduce(size_t n, const double *x1, const double *x2,
 void fmi_eight_point(const double Vt[81], double F[9]);
 /* ||R f|| = ||U_n f|| for the reduced design matrix R. */
 double fmi_residual_norm(const double R[81], const double f[9]);
+/* Candidate selection of Sect. 3.2.1 and 3.3: when ||R f|| / ||f|| is below
+ * *best, stores it there, copies f into F and returns 1. */
+int fmi_keep_best(const double R[81], const double f[9], double *best,
+                  double F[9]);
 /* Fixed coefficient, Sect. 3.2.1. */
 fm_status fmi_eight_point_fixed(const double R[81], double rcond, double F[9]);
 

@@ -142,25 +142,29 @@ static int solve_with_fixed(const double R[81], int k, double rcond,
   return 1;
 }
 
+int fmi_keep_best(const double R[81], const double f[9], double *best,
+                  double F[9])
+{
+  double norm = 0, score;
+  int j;
+  for (j = 0; j < 9; j++)
+    norm += f[j] * f[j];
+  score = fmi_residual_norm(R, f) / sqrt(norm);
+  if (!(score < *best))
+    return 0;
+  *best = score;
+  memcpy(F, f, 9 * sizeof *F);
+  return 1;
+}
+
 fm_status fmi_eight_point_fixed(const double R[81], double rcond, double F[9])
 {
   double f[9], best = HUGE_VAL;
   int k, found = 0;
   /* Any coefficient may be the one that is really zero; try all nine and
    * compare ||U_n f|| / ||f||, which does not depend on the scale fixed. */
-  for (k = 0; k < 9; k++) {
-    double norm = 0, score;
-    int j;
-    if (!solve_with_fixed(R, k, rcond, f))
-      continue;
-    for (j = 0; j < 9; j++)
-      norm += f[j] * f[j];
-    score = fmi_residual_norm(R, f) / sqrt(norm);
-    if (score < best) {
-      best = score;
-      memcpy(F, f, sizeof f);
-      found = 1;
-    }
-  }
+  for (k = 0; k < 9; k++)
+    if (solve_with_fixed(R, k, rcond, f))
+      found |= fmi_keep_best(R, f, &best, F);
   return found ? FM_OK : FM_EDEGENERATE;
 }

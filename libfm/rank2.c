@@ -1,7 +1,6 @@
 /* Rank 2: the analytic method with the rank-2 constraint (Sect. 3.3) and the
  * closest singular matrix (Sect. 3.2.3, Appendix B). */
 #include <math.h>
-#include <string.h>
 
 #include "internal.h"
 
@@ -54,18 +53,11 @@ fm_status fmi_rank2_analytic(const double R[81], double rcond, double F[9])
       fmi_det_pencil(a, b, c);
       count = fmi_homogeneous_cubic_roots(c, lambda, mu);
       for (k = 0; k < count; k++) {
-        double f[9], norm = 0, score;
+        double f[9];
         int j;
-        for (j = 0; j < 9; j++) {
+        for (j = 0; j < 9; j++)
           f[j] = lambda[k] * a[j] + mu[k] * b[j];
-          norm += f[j] * f[j];
-        }
-        score = fmi_residual_norm(R, f) / sqrt(norm);
-        if (score < best) {
-          best = score;
-          memcpy(F, f, sizeof f);
-          found = 1;
-        }
+        found |= fmi_keep_best(R, f, &best, F);
       }
     }
   }

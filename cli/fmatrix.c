@@ -138,6 +138,27 @@ static void json_residuals(FILE *out, const fm_result *r)
   free(d);
 }
 
+/* Method nonlinear: how the minimisation went (null fields otherwise). */
+static void json_refinement(FILE *out, const fm_result *r)
+{
+  int nonlinear = fm_result_criterion(r)[0] != '\0';
+  if (!nonlinear) {
+    fputs("  \"refinement\": null,\n", out);
+    return;
+  }
+  fprintf(out, "  \"refinement\": {\"criterion\": \"%s\", \"optimizer\": "
+          "\"%s\", \"termination\": \"%s\", \"termination_code\": %d, "
+          "\"iterations\": %d, \"evaluations\": %d, \"map_switches\": %d, "
+          "\"initial_cost\": ", fm_result_criterion(r), fm_result_optimizer(r),
+          fm_status_string(fm_result_termination(r)),
+          (int)fm_result_termination(r), fm_result_iterations(r),
+          fm_result_evaluations(r), fm_result_map_switches(r));
+  cli_json_number(out, fm_result_initial_cost(r));
+  fputs(", \"cost\": ", out);
+  cli_json_number(out, fm_result_cost(r));
+  fputs("},\n", out);
+}
+
 static void json_options(FILE *out, const fm_estimator *e)
 {
   size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
@@ -185,6 +206,7 @@ static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
   fputs("  },\n  \"condition_number\": ", out);
   cli_json_number(out, fm_result_condition_number(r));
   fputs(",\n", out);
+  json_refinement(out, r);
   json_residuals(out, r);
   json_options(out, e);
   fputs("  \"timing\": {\"estimate_seconds\": ", out);
@@ -206,6 +228,14 @@ static void print_summary(FILE *out, const fm_result *r)
   fprintf(out, "fmatrix: epipoles (homogeneous) e1 = (%.6g, %.6g, %.6g), "
           "e2 = (%.6g, %.6g, %.6g)\n", e1[0], e1[1], e1[2], e2[0], e2[1],
           e2[2]);
+  if (fm_result_criterion(r)[0])
+    fprintf(out, "fmatrix: criterion %s by %s: %s after %d iterations (%d "
+            "evaluations, %d map switches), cost %.6g -> %.6g px^2\n",
+            fm_result_criterion(r), fm_result_optimizer(r),
+            fm_status_string(fm_result_termination(r)),
+            fm_result_iterations(r), fm_result_evaluations(r),
+            fm_result_map_switches(r), fm_result_initial_cost(r),
+            fm_result_cost(r));
   for (k = 1; k < 3; k++) {
     double mean, rms, max;
     fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);

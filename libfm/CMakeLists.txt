@@ -1,9 +1,9 @@
 set(FM_PUBLIC_HEADERS fmatrix.h fm_base.h fm_options.h fm_estimator.h
                       fm_geometry.h fm_synth.h)
-set(FM_SOURCES estimate.c estimator.c geometry.c linalg.c linear.c
-               normalize.c options.c options_table.c polynomial.c
-               projection.c rank2.c result.c rng.c sevenpoint.c status.c
-               synth.c)
+set(FM_SOURCES correction.c criteria.c estimate.c estimator.c geometry.c
+               iterative.c linalg.c linear.c lm.c nlopt_min.c normalize.c
+               options.c options_table.c param.c polynomial.c projection.c
+               rank2.c refine.c result.c rng.c sevenpoint.c status.c synth.c)
 
 # One set of objects, built position-independent, for both libraries.
 add_library(fmatrix_objects OBJECT ${FM_SOURCES})

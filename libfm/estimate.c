@@ -8,7 +8,12 @@
 #include "internal.h"
 
 /* Fewest matches each method needs, in FMI_METHOD_* order. */
-static const size_t min_matches[] = {7, 8, 8, 8};
+static const size_t min_matches[] = {7, 8, 8, 8, 8};
+
+/* The linear method that starts method nonlinear, by option "initial". */
+static const int initial_methods[] = {FMI_METHOD_8POINT,
+                                      FMI_METHOD_8POINT_FIXED,
+                                      FMI_METHOD_RANK2};
 
 static int compare_rows4(const void *a, const void *b)
 {
@@ -100,7 +105,7 @@ static fm_status check_rank(fm_estimator *self, const fm_result *r,
 {
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
   size_t n = r->n, need = min_matches[r->method], distinct;
-  int k = r->method == FMI_METHOD_7POINT ? 6 : 7;
+  int k = r->linear == FMI_METHOD_7POINT ? 6 : 7;
   if (s[k] > tolerance * s[0])
     return FM_OK;
   /* Say why: duplicates are the simple explanation, checked only now so
@@ -123,7 +128,7 @@ static fm_status check_rank(fm_estimator *self, const fm_result *r,
 static int solve(fm_estimator *self, const fm_result *r, const double R[81],
                  const double Vt[81], double F[FM_MAX_SOLUTIONS][9])
 {
-  int method = r->method;
+  int method = r->linear;
   double rcond = self->options[FMI_EST_RANK_TOLERANCE].real;
   int enforce = self->options[FMI_EST_ENFORCE_RANK2].integer != 0;
   int count = 1;
@@ -196,9 +201,9 @@ static fm_status denormalize(const double T1[9], const double T2[9],
   return fm_normalize_F(F, F);
 }
 
-/* Normalise, reduce U_n, check its rank and solve: the solutions in pixels
- * into r. */
-static fm_status run_method(fm_estimator *self, fm_result *r,
+/* Normalise, reduce U_n, check its rank and solve with the linear method
+ * r->linear: the solutions in pixels into r. */
+static fm_status run_linear(fm_estimator *self, fm_result *r,
                             const fmi_point_stats *st1,
                             const fmi_point_stats *st2)
 {
@@ -210,7 +215,7 @@ static fm_status run_method(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "cannot normalise the points");
     return FM_EDEGENERATE;
   }
-  fmi_design_reduce(r->n, r->x1, r->x2, T1, T2, R);
+  fmi_design_reduce(r->n, r->x1, r->x2, T1, T2, NULL, R);
   if (fmi_svd9(R, s, Vt) != FM_OK) {
     fmi_message_set(self->message, "LAPACK failed on the design matrix");
     return FM_ENUMERIC;
@@ -258,16 +263,73 @@ static fm_result *new_result(const fm_estimator *self, size_t n,
   }
   r->n = n;
   r->method = (int)self->options[FMI_EST_METHOD].integer;
+  r->linear = r->method == FMI_METHOD_NONLINEAR
+                  ? initial_methods[self->options[FMI_EST_INITIAL].integer]
+                  : r->method;
   r->normalization = (int)self->options[FMI_EST_NORMALIZATION].integer;
   fmi_option_choice_name(&defs[FMI_EST_METHOD], r->method, r->method_name,
                          sizeof r->method_name);
   fmi_option_choice_name(&defs[FMI_EST_NORMALIZATION], r->normalization,
                          r->normalization_name, sizeof r->normalization_name);
+  if (r->method == FMI_METHOD_NONLINEAR) {
+    fmi_option_choice_name(&defs[FMI_EST_CRITERION],
+                           self->options[FMI_EST_CRITERION].integer,
+                           r->criterion_name, sizeof r->criterion_name);
+    fmi_option_choice_name(&defs[FMI_EST_OPTIMIZER],
+                           self->options[FMI_EST_OPTIMIZER].integer,
+                           r->optimizer_name, sizeof r->optimizer_name);
+  }
   return r;
 }
 
-fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
-                      const double *x2, fm_result **result)
+/* Covariances must be finite and positive definite, and only method
+ * nonlinear uses them. */
+static fm_status check_covariances(fm_estimator *self, const fm_result *r,
+                                   const double *cov1, const double *cov2)
+{
+  size_t i;
+  if (!cov1 && !cov2)
+    return FM_OK;
+  if (!cov1 || !cov2) {
+    fmi_message_set(self->message, "give the covariances of both images");
+    return FM_EINVAL;
+  }
+  if (r->method != FMI_METHOD_NONLINEAR) {
+    fmi_message_set(self->message, "covariances are used by method "
+                    "nonlinear only, not by '%s'", r->method_name);
+    return FM_EINVAL;
+  }
+  for (i = 0; i < 2 * r->n; i++) {
+    const double *c = i < r->n ? &cov1[3 * i] : &cov2[3 * (i - r->n)];
+    if (!fmi_all_finite(3, c) || !(c[0] > 0) || !(c[2] > 0) ||
+        !(c[0] * c[2] - c[1] * c[1] > 0)) {
+      fmi_message_set(self->message, "the covariance of match %zu of %zu "
+                      "(counting from 1) in image %d is not positive "
+                      "definite", i % r->n + 1, r->n, i < r->n ? 1 : 2);
+      return FM_EINVAL;
+    }
+  }
+  return FM_OK;
+}
+
+static fm_status copy_covariances(fm_result *r, const double *cov1,
+                                  const double *cov2)
+{
+  size_t bytes = 3 * r->n * sizeof(double);
+  if (!cov1)
+    return FM_OK;
+  r->cov1 = malloc(bytes ? bytes : 1);
+  r->cov2 = malloc(bytes ? bytes : 1);
+  if (!r->cov1 || !r->cov2)
+    return FM_ENOMEM;
+  memcpy(r->cov1, cov1, bytes);
+  memcpy(r->cov2, cov2, bytes);
+  return FM_OK;
+}
+
+fm_status fm_estimate_weighted(fm_estimator *self, size_t n, const double *x1,
+                               const double *x2, const double *cov1,
+                               const double *cov2, fm_result **result)
 {
   fmi_point_stats st1, st2;
   fm_result *r;
@@ -282,13 +344,22 @@ fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
     return FM_EINVAL;
   }
   r = new_result(self, n, x1, x2);
-  if (!r) {
+  if (!r || (n > SIZE_MAX / (3 * sizeof(double)))) {
+    fm_result_free(r);
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  status = check_matches(self, r, &st1, &st2);
+  status = check_covariances(self, r, cov1, cov2);
+  if (status == FM_OK && copy_covariances(r, cov1, cov2) != FM_OK) {
+    fmi_message_set(self->message, "out of memory");
+    status = FM_ENOMEM;
+  }
   if (status == FM_OK)
-    status = run_method(self, r, &st1, &st2);
+    status = check_matches(self, r, &st1, &st2);
+  if (status == FM_OK)
+    status = run_linear(self, r, &st1, &st2);
+  if (status == FM_OK && r->method == FMI_METHOD_NONLINEAR)
+    status = fmi_refine_result(self, r, &st1, &st2);
   if (status == FM_OK && fm_epipoles(r->F[0], r->e1, r->e2) != FM_OK) {
     fmi_message_set(self->message, "the estimate has rank below 2: the "
                     "matches are degenerate");
@@ -300,4 +371,10 @@ fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
   }
   *result = r;
   return FM_OK;
+}
+
+fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
+                      const double *x2, fm_result **result)
+{
+  return fm_estimate_weighted(self, n, x1, x2, NULL, NULL, result);
 }

@@ -36,8 +36,17 @@ extern "C" {
 #endif
 
 /* Status codes. The values are pinned: they never change between releases.
- * Zero is success, negative values are failures. */
+ * Zero is success, negative values are failures, positive values are
+ * successes that say how an iterative minimisation ended (see
+ * fm_result_termination). */
 typedef enum fm_status {
+  FM_CONVERGED = 1,      /* the relative change of the cost or of the
+                            parameters fell below "tolerance" */
+  FM_STOP_GRADIENT = 2,  /* the residuals became orthogonal to the Jacobian
+                            (a stationary point) */
+  FM_STOP_MAXEVAL = 3,   /* "max-evaluations" reached before convergence */
+  FM_STOP_PRECISION = 4, /* no further progress possible in floating point
+                            (converged to machine precision) */
   FM_OK = 0,
   FM_EINVAL = -1,       /* invalid argument, option name or option value */
   FM_ENOMEM = -2,       /* out of memory */

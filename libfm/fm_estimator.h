@@ -24,6 +24,17 @@
  *   "rank2"         analytic method with the rank-2 constraint, Sect. 3.3:
  *                   all 36 pairs of free coefficients, up to 108 candidates,
  *                   the one with the smallest ||U_n f|| (||f|| = 1) kept.
+ *   "nonlinear"     the linear method of option "initial", refined by
+ *                   minimising option "criterion" (Sect. 3.4-3.6):
+ *                   "epipolar" (eq. 15), "sampson" (eq. 21),
+ *                   "reprojection" (eqs. 22-23, the maximum-likelihood
+ *                   estimate for Gaussian noise) or "iterative-linear"
+ *                   (eq. 15 by reweighted 8-point, Sect. 3.4.1), with
+ *                   option "optimizer": "minpack" (Levenberg-Marquardt over
+ *                   the 36-map parameterisation of Sect. 3.4.2, the map
+ *                   re-chosen as it degrades) or "nlopt" (SLSQP over the
+ *                   unit 9-vector with det F = 0). Distances are in pixels
+ *                   whatever coordinates the optimiser uses.
  * Coordinates are normalised inside every method (option "normalization",
  * Sect. 3.2.5) and F is mapped back to pixels.
  */
@@ -102,6 +113,16 @@ FM_API const char *fm_estimator_message(const fm_estimator *self);
 FM_API fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
                              const double *x2, fm_result **result);
 
+/* The same with per-match 2x2 covariances of the points (pixels^2), cov1
+ * for image 1 and cov2 for image 2, n x 3 row-major (var_x, cov_xy,
+ * var_y): the criteria are then Mahalanobis distances (Sect. 3.6). Both
+ * NULL is fm_estimate. Only method "nonlinear" uses covariances (FM_EINVAL
+ * otherwise, and for one that is not positive definite). */
+FM_API fm_status fm_estimate_weighted(fm_estimator *self, size_t n,
+                                      const double *x1, const double *x2,
+                                      const double *cov1, const double *cov2,
+                                      fm_result **result);
+
 /* ---- get results -------------------------------------------------------- */
 
 /* The getters accept a NULL result: they then write nothing and return 0,
@@ -137,6 +158,22 @@ FM_API double fm_result_condition_number(const fm_result *self);
 /* The method and normalisation that produced the result (option values). */
 FM_API const char *fm_result_method(const fm_result *self);
 FM_API const char *fm_result_normalization(const fm_result *self);
+
+/* Method "nonlinear": the criterion and optimizer ("" for the linear
+ * methods), how the minimisation ended (FM_CONVERGED, FM_STOP_GRADIENT,
+ * FM_STOP_MAXEVAL or FM_STOP_PRECISION; FM_OK for the linear methods, which
+ * do not iterate), its iterations, evaluations of the criterion and
+ * switches of parameterisation map, and the criterion's cost (sum of
+ * squared residuals, pixels^2) at the start and at the end (NaN for the
+ * linear methods). */
+FM_API const char *fm_result_criterion(const fm_result *self);
+FM_API const char *fm_result_optimizer(const fm_result *self);
+FM_API fm_status fm_result_termination(const fm_result *self);
+FM_API int fm_result_iterations(const fm_result *self);
+FM_API int fm_result_evaluations(const fm_result *self);
+FM_API int fm_result_map_switches(const fm_result *self);
+FM_API double fm_result_initial_cost(const fm_result *self);
+FM_API double fm_result_cost(const fm_result *self);
 
 #ifdef __cplusplus
 }

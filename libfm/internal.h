@@ -40,12 +40,21 @@ enum {
   FMI_EST_NORMALIZATION,
   FMI_EST_ENFORCE_RANK2,
   FMI_EST_RANK_TOLERANCE,
+  FMI_EST_CRITERION,
+  FMI_EST_OPTIMIZER,
+  FMI_EST_INITIAL,
+  FMI_EST_TOLERANCE,
+  FMI_EST_MAX_EVALUATIONS,
+  FMI_EST_MAP_SWITCH_RATIO,
   FMI_EST_SEED,
   FMI_EST_COUNT
 };
 /* Choices of "method", in table order. */
 enum { FMI_METHOD_7POINT, FMI_METHOD_8POINT, FMI_METHOD_8POINT_FIXED,
-       FMI_METHOD_RANK2 };
+       FMI_METHOD_RANK2, FMI_METHOD_NONLINEAR };
+/* Choices of "optimizer" and "initial", in table order. */
+enum { FMI_OPTIMIZER_MINPACK, FMI_OPTIMIZER_NLOPT };
+enum { FMI_INITIAL_8POINT, FMI_INITIAL_8POINT_FIXED, FMI_INITIAL_RANK2 };
 /* Choices of "normalization", in table order. */
 enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE };
 
@@ -97,6 +106,24 @@ fm_status fmi_options_get_text(fm_option_table table,
                                const char *name, char *buf, size_t size,
                                char msg[FMI_MESSAGE_SIZE]);
 
+/* ---- refinement settings and report (see lm.c and friends) -------------- */
+
+typedef struct fmi_refine_config {
+  double tolerance;      /* relative tolerance on cost and parameters */
+  int max_evaluations;   /* of the criterion */
+  double switch_ratio;   /* re-choose the map below this share of the best
+                            map's quality (MINPACK backend) */
+} fmi_refine_config;
+
+typedef struct fmi_refine_report {
+  fm_status termination; /* FM_CONVERGED, FM_STOP_* */
+  int iterations, evaluations, map_switches;
+  double initial_cost, cost; /* of the criterion, before and after */
+  /* When not NULL, the cost at every iteration (up to trace_size). */
+  double *trace;
+  int trace_size, trace_count;
+} fmi_refine_report;
+
 /* ---- the objects (estimator.c, result.c) -------------------------------- */
 
 struct fm_estimator {
@@ -105,10 +132,15 @@ struct fm_estimator {
 };
 
 struct fm_result {
-  double *x1, *x2;   /* copies of the matches (n x 2 each) */
-  int method;        /* FMI_METHOD_* */
-  int normalization; /* FMI_NORM_* */
+  double *x1, *x2;     /* copies of the matches (n x 2 each) */
+  double *cov1, *cov2; /* copies of their covariances (n x 3), or NULL */
+  int method;          /* FMI_METHOD_* */
+  int linear;          /* the linear method run (the start of nonlinear) */
+  int normalization;   /* FMI_NORM_* */
   char method_name[32], normalization_name[32];
+  /* The nonlinear refinement: names "" and report zero for linear methods. */
+  char criterion_name[32], optimizer_name[32];
+  fmi_refine_report refine; /* its trace is NULL */
   size_t n;
   int count;                       /* solutions, 1..FM_MAX_SOLUTIONS */
   double F[FM_MAX_SOLUTIONS][9];   /* F[0] is the estimate */
@@ -214,11 +246,13 @@ fm_status fmi_normalization(int kind, const fmi_point_stats *st, double T[9]);
 /* ---- design matrix and linear methods (linear.c) ------------------------- */
 
 /* Builds U_n for the n matches normalised by T1 and T2 (row i = u_i of
- * eq. (8) in our convention, u_i^T f = x2^T F x1 with f = F row-major) and
- * reduces it by Householder QR to the 9x9 upper-triangular R with
- * ||U_n f|| = ||R f|| for every f. R is column-major. */
+ * eq. (8) in our convention, u_i^T f = x2^T F x1 with f = F row-major, times
+ * weights[i] when weights is not NULL, Sect. 3.4.1) and reduces it by
+ * Householder QR to the 9x9 upper-triangular R with ||U_n f|| = ||R f|| for
+ * every f. R is column-major. */
 void fmi_design_reduce(size_t n, const double *x1, const double *x2,
-                       const double T1[9], const double T2[9], double R[81]);
+                       const double T1[9], const double T2[9],
+                       const double *weights, double R[81]);
 /* Eigen analysis, Sect. 3.2.2: f = the right singular vector of the
  * smallest singular value (row 8 of Vt). */
 void fmi_eight_point(const double Vt[81], double F[9]);
@@ -251,6 +285,87 @@ int fmi_seven_point(const double Vt[81], double F[FM_MAX_SOLUTIONS][9]);
 /* Sect. 3.3: F with det F = 0 minimising ||R f||, ||f|| = 1. */
 fm_status fmi_rank2_analytic(const double R[81], double rcond, double F[9]);
 
+/* ---- the 36-map parameterisation (param.c), Sect. 3.4.2 ----------------- */
+
+/* A map: the row i0 and column j0 that depend on the others, and which of
+ * (a, b, c, d) is fixed to 1 (0..3). */
+typedef struct fmi_map {
+  int i0, j0, fixed;
+} fmi_map;
+
+/* The best map for F (largest quality, Sect. 3.4.2); FM_EDEGENERATE when F
+ * has rank below 2. *quality may be NULL. */
+fm_status fmi_map_choose(const double F[9], fmi_map *map, double *quality);
+/* The quality of a given map for F (0 when it cannot represent F). */
+double fmi_map_quality(const double F[9], const fmi_map *map);
+/* Parameters p (7) of a rank-2 F in a map, and back (F up to scale). */
+fm_status fmi_map_from_F(const fmi_map *map, const double F[9], double p[7]);
+void fmi_map_to_F(const fmi_map *map, const double p[7], double F[9]);
+/* dF/dp: J[7 e + k] = d F_e / d p_k with F row-major (9 x 7). */
+void fmi_map_jacobian(const fmi_map *map, const double p[7], double J[63]);
+
+/* ---- criteria of the nonlinear methods (criteria.c, correction.c) ------ */
+
+/* Choices of "criterion", in table order. */
+enum { FMI_CRIT_EPIPOLAR, FMI_CRIT_SAMPSON, FMI_CRIT_REPROJECTION,
+       FMI_CRIT_ITERATIVE_LINEAR };
+
+/* Matches in the coordinates the optimiser works in, with the covariance
+ * of each point in those coordinates: cov1, cov2 (n x 3: xx, xy, yy), or
+ * when NULL var1 I and var2 I for every match. Distances are measured in
+ * the inverse of that metric: pixels for pixel-unit covariances. */
+typedef struct fmi_problem {
+  size_t n;
+  const double *x1, *x2;
+  const double *cov1, *cov2;
+  double var1, var2;
+  int criterion;
+} fmi_problem;
+
+/* Residuals per match of a criterion (2 for epipolar, else 1). */
+int fmi_criterion_residual_count(int criterion);
+/* The residuals of match i under F into res, and, when grad is not NULL,
+ * their gradients with respect to F (9 per residual). Returns the count. */
+int fmi_criterion_residuals(const fmi_problem *pb, const double F[9], size_t i,
+                            double res[2], double grad[18]);
+/* w_i of eq. (16): (1 / |h|^2 + 1 / |g|^2)^(1/2), so that w_i r_i gives
+ * the epipolar criterion; 0 for a match at an epipole. */
+double fmi_epipolar_weight(const fmi_problem *pb, const double F[9], size_t i);
+/* Sum of the squared residuals over the matches. */
+double fmi_criterion_cost(const fmi_problem *pb, const double F[9]);
+/* The optimal correction y of match x = (x1, y1, x2, y2) under F with the
+ * point covariances c1, c2 (xx, xy, yy); returns the signed distance from x
+ * to the variety y2^T F y1 = 0 in their metric (positive where
+ * x2^T F x1 > 0). */
+double fmi_optimal_correction(const double F[9], const double x[4],
+                              const double c1[3], const double c2[3],
+                              int max_iterations, double y[4]);
+
+/* ---- refinement: minimising a criterion (lm.c, nlopt_min.c, iterative.c) */
+
+/* Each minimises pb's criterion starting from F (in pb's coordinates) and
+ * writes the minimiser back into F. Failures: FM_ENOMEM, FM_ENUMERIC,
+ * FM_EDEGENERATE (F of rank below 2), each with msg set. */
+fm_status fmi_refine_minpack(const fmi_problem *pb,
+                             const fmi_refine_config *cfg, double F[9],
+                             fmi_refine_report *report,
+                             char msg[FMI_MESSAGE_SIZE]);
+/* The same from a given map (tests use it to force a poor one). */
+fm_status fmi_refine_minpack_from(const fmi_problem *pb,
+                                  const fmi_refine_config *cfg,
+                                  const fmi_map *start, double F[9],
+                                  fmi_refine_report *report,
+                                  char msg[FMI_MESSAGE_SIZE]);
+fm_status fmi_refine_nlopt(const fmi_problem *pb, const fmi_refine_config *cfg,
+                           double F[9], fmi_refine_report *report,
+                           char msg[FMI_MESSAGE_SIZE]);
+/* Sect. 3.4.1: the 8-point method reweighted by eq. (16) until F settles;
+ * minimises the epipolar criterion. */
+fm_status fmi_refine_iterative(const fmi_problem *pb,
+                               const fmi_refine_config *cfg, double F[9],
+                               fmi_refine_report *report,
+                               char msg[FMI_MESSAGE_SIZE]);
+
 /* ---- geometry helpers (geometry.c) --------------------------------------- */
 
 /* Sampson and symmetric epipolar distance of one match under F. */
@@ -273,5 +388,11 @@ void fmi_rng_init(fmi_rng *rng, uint64_t seed, uint64_t stream);
 uint64_t fmi_rng_next(fmi_rng *rng);
 double fmi_rng_uniform(fmi_rng *rng);  /* in [0, 1), 53 random bits */
 double fmi_rng_gaussian(fmi_rng *rng); /* standard normal */
+
+/* Method nonlinear (refine.c): refines r->F[0], the linear start, by the
+ * options of self. */
+fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
+                            const fmi_point_stats *st1,
+                            const fmi_point_stats *st2);
 
 #endif /* FM_INTERNAL_H */

@@ -71,7 +71,8 @@ static void apply_T(const double T[9], const double x[2], double out[2])
 }
 
 void fmi_design_reduce(size_t n, const double *x1, const double *x2,
-                       const double T1[9], const double T2[9], double R[81])
+                       const double T1[9], const double T2[9],
+                       const double *weights, double R[81])
 {
   /* Never U_n^T U_n, which would square the condition number: stream U_n
    * through a small buffer, merging each block of rows into R. */
@@ -86,7 +87,7 @@ void fmi_design_reduce(size_t n, const double *x1, const double *x2,
       apply_T(T2, &x2[2 * i], p2);
       design_row(p1, p2, u);
       for (j = 0; j < 9; j++)
-        A[9 + rows + LD * j] = u[j];
+        A[9 + rows + LD * j] = weights ? weights[i] * u[j] : u[j];
     }
     for (; rows < FMI_QR_BLOCK; rows++) /* zero rows change nothing */
       for (j = 0; j < 9; j++)

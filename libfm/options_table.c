@@ -10,9 +10,10 @@
 static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_METHOD] = {
     "method", FM_OPTION_CHOICE, "8point",
-    "7point|8point|8point-fixed|rank2",
+    "7point|8point|8point-fixed|rank2|nonlinear",
     "estimation method: 7-point (Sect. 3.1), eigen 8-point (3.2.2), "
-    "fixed-coefficient 8-point (3.2.1), analytic rank-2 (3.3)"},
+    "fixed-coefficient 8-point (3.2.1), analytic rank-2 (3.3), or nonlinear "
+    "minimisation of a criterion (3.4-3.6)"},
   [FMI_EST_NORMALIZATION] = {
     "normalization", FM_OPTION_CHOICE, "isotropic", "none|isotropic|affine",
     "coordinate normalisation before solving (Sect. 3.2.5): none, Hartley's "
@@ -25,6 +26,33 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "rank-tolerance", FM_OPTION_DOUBLE, "1e-10", "[0, 0.1]",
     "relative singular value of the normalised U_n below which the linear "
     "system is rank deficient and the data degenerate (Sect. 5.2)"},
+  [FMI_EST_CRITERION] = {
+    "criterion", FM_OPTION_CHOICE, "sampson",
+    "epipolar|sampson|reprojection|iterative-linear",
+    "what method nonlinear minimises: distances to epipolar lines in both "
+    "images (eq. 15), the gradient-weighted Sampson distance (eq. 21), the "
+    "reprojection error with the structure optimised out (eqs. 22-23), or "
+    "eq. 15 by reweighted 8-point iterations (3.4.1)"},
+  [FMI_EST_OPTIMIZER] = {
+    "optimizer", FM_OPTION_CHOICE, "minpack", "minpack|nlopt",
+    "minimiser of method nonlinear: MINPACK Levenberg-Marquardt over the "
+    "36-map parameterisation (Sect. 3.4.2), or NLopt SLSQP over the unit "
+    "9-vector with det F = 0"},
+  [FMI_EST_INITIAL] = {
+    "initial", FM_OPTION_CHOICE, "8point", "8point|8point-fixed|rank2",
+    "linear method giving the starting point of method nonlinear"},
+  [FMI_EST_TOLERANCE] = {
+    "tolerance", FM_OPTION_DOUBLE, "1e-10", "[1e-15, 0.1]",
+    "relative change of the cost and of the parameters at which method "
+    "nonlinear stops"},
+  [FMI_EST_MAX_EVALUATIONS] = {
+    "max-evaluations", FM_OPTION_INT, "1000", "[1, 100000000]",
+    "most evaluations of the criterion (iterations of iterative-linear) "
+    "method nonlinear makes"},
+  [FMI_EST_MAP_SWITCH_RATIO] = {
+    "map-switch-ratio", FM_OPTION_DOUBLE, "0.5", "[0, 1]",
+    "re-choose the parameterisation map (Sect. 3.4.2) when the current one's "
+    "quality falls below this share of the best map's; 0 never switches"},
   [FMI_EST_SEED] = {
     "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
     "seed of the random streams of randomised methods; the linear methods "

@@ -11,6 +11,8 @@ void fm_result_free(fm_result *self)
     return;
   free(self->x1);
   free(self->x2);
+  free(self->cov1);
+  free(self->cov2);
   free(self);
 }
 
@@ -112,4 +114,47 @@ const char *fm_result_method(const fm_result *self)
 const char *fm_result_normalization(const fm_result *self)
 {
   return self ? self->normalization_name : "";
+}
+
+const char *fm_result_criterion(const fm_result *self)
+{
+  return self ? self->criterion_name : "";
+}
+
+const char *fm_result_optimizer(const fm_result *self)
+{
+  return self ? self->optimizer_name : "";
+}
+
+fm_status fm_result_termination(const fm_result *self)
+{
+  return self && self->method == FMI_METHOD_NONLINEAR ? self->refine.termination
+                                                      : FM_OK;
+}
+
+int fm_result_iterations(const fm_result *self)
+{
+  return self ? self->refine.iterations : 0;
+}
+
+int fm_result_evaluations(const fm_result *self)
+{
+  return self ? self->refine.evaluations : 0;
+}
+
+int fm_result_map_switches(const fm_result *self)
+{
+  return self ? self->refine.map_switches : 0;
+}
+
+double fm_result_initial_cost(const fm_result *self)
+{
+  return self && self->method == FMI_METHOD_NONLINEAR
+             ? self->refine.initial_cost : NAN;
+}
+
+double fm_result_cost(const fm_result *self)
+{
+  return self && self->method == FMI_METHOD_NONLINEAR ? self->refine.cost
+                                                      : NAN;
 }

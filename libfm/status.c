@@ -10,6 +10,10 @@
 const char *fm_status_string(fm_status status)
 {
   switch (status) {
+  case FM_CONVERGED: return "converged";
+  case FM_STOP_GRADIENT: return "stopped at a stationary point";
+  case FM_STOP_MAXEVAL: return "stopped: evaluation limit reached";
+  case FM_STOP_PRECISION: return "stopped: no progress possible in floating point";
   case FM_OK: return "success";
   case FM_EINVAL: return "invalid argument";
   case FM_ENOMEM: return "out of memory";

@@ -37,7 +37,7 @@ static void compare(size_t n, int norm, long long seed)
   fmi_point_stats_compute(n, s.x2, &st2);
   CHECK_STATUS(fmi_normalization(norm, &st1, T1), FM_OK);
   CHECK_STATUS(fmi_normalization(norm, &st2, T2), FM_OK);
-  fmi_design_reduce(n, s.x1, s.x2, T1, T2, R);
+  fmi_design_reduce(n, s.x1, s.x2, T1, T2, NULL, R);
   design_matrix(n, s.x1, s.x2, T1, T2, U);
   CHECK(LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)n, 9, U, (lapack_int)n,
                        tau) == 0);

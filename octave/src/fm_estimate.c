@@ -21,16 +21,44 @@ static mxArray *stats_struct(const fm_result *r, fm_distance d)
   return s;
 }
 
+/* Method nonlinear: how the minimisation went; [] for linear methods. */
+static mxArray *refinement_struct(const fm_result *r)
+{
+  static const char *fields[] = {"criterion", "optimizer", "termination",
+                                 "termination_code", "iterations",
+                                 "evaluations", "map_switches",
+                                 "initial_cost", "cost"};
+  mxArray *s;
+  if (!fm_result_criterion(r)[0])
+    return mxCreateDoubleMatrix(0, 0, mxREAL);
+  s = mxCreateStructMatrix(1, 1, 9, fields);
+  mxSetField(s, 0, "criterion", mxCreateString(fm_result_criterion(r)));
+  mxSetField(s, 0, "optimizer", mxCreateString(fm_result_optimizer(r)));
+  mxSetField(s, 0, "termination",
+             mxCreateString(fm_status_string(fm_result_termination(r))));
+  mxSetField(s, 0, "termination_code",
+             mxCreateDoubleScalar(fm_result_termination(r)));
+  mxSetField(s, 0, "iterations", mxCreateDoubleScalar(fm_result_iterations(r)));
+  mxSetField(s, 0, "evaluations",
+             mxCreateDoubleScalar(fm_result_evaluations(r)));
+  mxSetField(s, 0, "map_switches",
+             mxCreateDoubleScalar(fm_result_map_switches(r)));
+  mxSetField(s, 0, "initial_cost",
+             mxCreateDoubleScalar(fm_result_initial_cost(r)));
+  mxSetField(s, 0, "cost", mxCreateDoubleScalar(fm_result_cost(r)));
+  return s;
+}
+
 /* The same fields as `fmatrix --json`. */
 static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
 {
   static const char *fields[] = {"method", "normalization", "seed", "n",
-                                 "epipoles", "condition_number", "residuals",
-                                 "options"};
+                                 "epipoles", "condition_number", "refinement",
+                                 "residuals", "options"};
   static const char *epipole_fields[] = {"image1", "image2"};
   static const char *residual_fields[] = {"algebraic", "symmetric",
                                           "sampson"};
-  mxArray *info = mxCreateStructMatrix(1, 1, 8, fields);
+  mxArray *info = mxCreateStructMatrix(1, 1, 9, fields);
   mxArray *ep = mxCreateStructMatrix(1, 1, 2, epipole_fields);
   mxArray *res = mxCreateStructMatrix(1, 1, 3, residual_fields);
   size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
@@ -82,6 +110,7 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
   mxSetField(info, 0, "epipoles", ep);
   mxSetField(info, 0, "condition_number",
              mxCreateDoubleScalar(fm_result_condition_number(r)));
+  mxSetField(info, 0, "refinement", refinement_struct(r));
   mxSetField(info, 0, "residuals", res);
   mxSetField(info, 0, "options", opts);
   return info;

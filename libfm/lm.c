@@ -1,0 +1,169 @@
+/* Minimising a criterion with MINPACK's Levenberg-Marquardt (cminpack
+ * lmder, analytic Jacobian) over the 7 parameters of a map of Sect. 3.4.2,
+ * re-choosing the map when the current one degrades. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cminpack.h>
+
+#include "internal.h"
+
+/* Restarts from a new map at most this many times: the quality measure
+ * cannot cycle for long, this only bounds a pathological case. */
+#define FMI_MAX_MAP_SWITCHES 10
+
+typedef struct lm_context {
+  const fmi_problem *pb;
+  fmi_map map;
+  double switch_ratio;
+  int want_switch;
+  fmi_refine_report *report;
+} lm_context;
+
+/* Once per iteration (iflag 0): record the cost, and ask for a new map
+ * when the current one has become poor for the current F. */
+static int lm_iteration(lm_context *c, int m, const double *p,
+                        const double *fvec)
+{
+  fmi_refine_report *rep = c->report;
+  double F[9], best_quality;
+  fmi_map best;
+  int k;
+  if (rep->trace && rep->trace_count < rep->trace_size) {
+    double cost = 0;
+    for (k = 0; k < m; k++)
+      cost += fvec[k] * fvec[k];
+    rep->trace[rep->trace_count++] = cost;
+  }
+  if (!(c->switch_ratio > 0))
+    return 0;
+  fmi_map_to_F(&c->map, p, F);
+  if (fmi_map_choose(F, &best, &best_quality) == FM_OK &&
+      fmi_map_quality(F, &c->map) < c->switch_ratio * best_quality) {
+    c->want_switch = 1;
+    return -1;
+  }
+  return 0;
+}
+
+static int lm_callback(void *user, int m, int n, const double *p,
+                       double *fvec, double *fjac, int ldfjac, int iflag)
+{
+  lm_context *c = user;
+  const fmi_problem *pb = c->pb;
+  double F[9], J[63], res[2], grad[18];
+  size_t i;
+  int row = 0, k, q, e;
+  (void)n;
+  if (iflag == 0)
+    return lm_iteration(c, m, p, fvec);
+  fmi_map_to_F(&c->map, p, F);
+  if (iflag == 2)
+    fmi_map_jacobian(&c->map, p, J);
+  for (i = 0; i < pb->n; i++) {
+    int count = fmi_criterion_residuals(pb, F, i, res, iflag == 2 ? grad : NULL);
+    for (k = 0; k < count; k++, row++) {
+      if (iflag == 1) {
+        fvec[row] = res[k];
+        continue;
+      }
+      /* Chain rule: d res / d p = (d res / d F) (d F / d p). */
+      for (q = 0; q < 7; q++) {
+        double sum = 0;
+        for (e = 0; e < 9; e++)
+          sum += grad[9 * k + e] * J[7 * e + q];
+        fjac[row + (size_t)ldfjac * (size_t)q] = sum;
+      }
+    }
+  }
+  return 0;
+}
+
+/* MINPACK's info (lmder.c documents each) as libfm's termination. */
+static fm_status termination_of(int info)
+{
+  switch (info) {
+  case 1: case 2: case 3: return FM_CONVERGED;
+  case 4: return FM_STOP_GRADIENT;
+  case 5: return FM_STOP_MAXEVAL;
+  case 6: case 7: case 8: return FM_STOP_PRECISION;
+  }
+  return FM_ENUMERIC; /* 0: improper input */
+}
+
+/* One lmder run in the map of c from p; returns MINPACK's info. */
+static int run_lmder(lm_context *c, const fmi_refine_config *cfg, int m,
+                     double p[7], double *work, int *nfev, int *njev)
+{
+  double *fvec = work, *fjac = work + m, *wa4 = fjac + (size_t)m * 7;
+  double diag[7], qtf[7], wa1[7], wa2[7], wa3[7];
+  int ipvt[7];
+  return lmder(lm_callback, c, m, 7, p, fvec, fjac, m, cfg->tolerance,
+               cfg->tolerance, 0, cfg->max_evaluations, diag, 1, 100, 1, nfev,
+               njev, ipvt, qtf, wa1, wa2, wa3, wa4);
+}
+
+fm_status fmi_refine_minpack_from(const fmi_problem *pb,
+                                  const fmi_refine_config *cfg,
+                                  const fmi_map *start, double F[9],
+                                  fmi_refine_report *report,
+                                  char msg[FMI_MESSAGE_SIZE])
+{
+  int m = fmi_criterion_residual_count(pb->criterion) * (int)pb->n;
+  double *work = malloc((size_t)m * 9 * sizeof *work), p[7];
+  lm_context c;
+  int info = 0, switches;
+  if (!work) {
+    fmi_message_set(msg, "out of memory");
+    return FM_ENOMEM;
+  }
+  c.pb = pb;
+  c.map = *start;
+  c.switch_ratio = cfg->switch_ratio;
+  c.report = report;
+  report->iterations = report->evaluations = report->map_switches = 0;
+  report->initial_cost = fmi_criterion_cost(pb, F);
+  for (switches = 0;; switches++) {
+    int nfev = 0, njev = 0;
+    if (fmi_map_from_F(&c.map, F, p) != FM_OK) {
+      free(work);
+      fmi_message_set(msg, "the estimate left the rank-2 matrices");
+      return FM_EDEGENERATE;
+    }
+    c.want_switch = 0;
+    c.switch_ratio = switches < FMI_MAX_MAP_SWITCHES ? cfg->switch_ratio : 0;
+    info = run_lmder(&c, cfg, m, p, work, &nfev, &njev);
+    report->evaluations += nfev;
+    report->iterations += njev;
+    fmi_map_to_F(&c.map, p, F);
+    if (!c.want_switch)
+      break;
+    /* Re-parameterise the current F in its best map and go on. */
+    report->map_switches++;
+    if (fmi_map_choose(F, &c.map, NULL) != FM_OK)
+      break;
+  }
+  free(work);
+  fm_normalize_F(F, F);
+  report->cost = fmi_criterion_cost(pb, F);
+  report->termination = termination_of(info);
+  if (report->termination == FM_ENUMERIC) {
+    fmi_message_set(msg, "MINPACK lmder rejected its input");
+    return FM_ENUMERIC;
+  }
+  return FM_OK;
+}
+
+fm_status fmi_refine_minpack(const fmi_problem *pb,
+                             const fmi_refine_config *cfg, double F[9],
+                             fmi_refine_report *report,
+                             char msg[FMI_MESSAGE_SIZE])
+{
+  fmi_map map;
+  if (fmi_map_choose(F, &map, NULL) != FM_OK) {
+    fmi_message_set(msg, "the initial estimate has rank below 2");
+    return FM_EDEGENERATE;
+  }
+  return fmi_refine_minpack_from(pb, cfg, &map, F, report, msg);
+}

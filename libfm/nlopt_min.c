@@ -1,0 +1,127 @@
+/* Minimising a criterion with NLopt's SLSQP over the unit 9-vector f of F,
+ * with ||f||^2 = 1 and det F = 0 as equality constraints: the constrained
+ * formulation, an independent check on the parameterised one. */
+#include <math.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "internal.h"
+
+typedef struct nlopt_context {
+  const fmi_problem *pb;
+  fmi_refine_report *report;
+  int evaluations;
+} nlopt_context;
+
+/* Sum of squared residuals and its gradient 2 sum_i r_i dr_i/dF. */
+static double objective(unsigned n, const double *f, double *grad, void *data)
+{
+  nlopt_context *c = data;
+  const fmi_problem *pb = c->pb;
+  double cost = 0, res[2], g[18];
+  size_t i;
+  int k, e;
+  (void)n;
+  c->evaluations++;
+  if (grad)
+    memset(grad, 0, 9 * sizeof *grad);
+  for (i = 0; i < pb->n; i++) {
+    int count = fmi_criterion_residuals(pb, f, i, res, grad ? g : NULL);
+    for (k = 0; k < count; k++) {
+      cost += res[k] * res[k];
+      if (grad)
+        for (e = 0; e < 9; e++)
+          grad[e] += 2 * res[k] * g[9 * k + e];
+    }
+  }
+  if (c->report->trace && c->report->trace_count < c->report->trace_size)
+    c->report->trace[c->report->trace_count++] = cost;
+  return cost;
+}
+
+static double unit_norm(unsigned n, const double *f, double *grad, void *data)
+{
+  double sum = 0;
+  unsigned k;
+  (void)data;
+  for (k = 0; k < n; k++) {
+    sum += f[k] * f[k];
+    if (grad)
+      grad[k] = 2 * f[k];
+  }
+  return sum - 1;
+}
+
+/* det F, with the cofactor matrix as its gradient. */
+static double singular(unsigned n, const double *f, double *grad, void *data)
+{
+  (void)n;
+  (void)data;
+  if (grad) {
+    grad[0] = f[4] * f[8] - f[5] * f[7];
+    grad[1] = f[5] * f[6] - f[3] * f[8];
+    grad[2] = f[3] * f[7] - f[4] * f[6];
+    grad[3] = f[2] * f[7] - f[1] * f[8];
+    grad[4] = f[0] * f[8] - f[2] * f[6];
+    grad[5] = f[1] * f[6] - f[0] * f[7];
+    grad[6] = f[1] * f[5] - f[2] * f[4];
+    grad[7] = f[2] * f[3] - f[0] * f[5];
+    grad[8] = f[0] * f[4] - f[1] * f[3];
+  }
+  return fmi_det3(f);
+}
+
+/* NLopt's result as libfm's termination (negative: a failure). */
+static fm_status termination_of(nlopt_result r)
+{
+  switch (r) {
+  case NLOPT_SUCCESS: case NLOPT_STOPVAL_REACHED: case NLOPT_FTOL_REACHED:
+  case NLOPT_XTOL_REACHED: return FM_CONVERGED;
+  case NLOPT_MAXEVAL_REACHED: case NLOPT_MAXTIME_REACHED:
+    return FM_STOP_MAXEVAL;
+  case NLOPT_ROUNDOFF_LIMITED: return FM_STOP_PRECISION;
+  case NLOPT_OUT_OF_MEMORY: return FM_ENOMEM;
+  default: return FM_ENUMERIC;
+  }
+}
+
+fm_status fmi_refine_nlopt(const fmi_problem *pb, const fmi_refine_config *cfg,
+                           double F[9], fmi_refine_report *report,
+                           char msg[FMI_MESSAGE_SIZE])
+{
+  nlopt_context c = {NULL, NULL, 0};
+  nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, 9);
+  nlopt_result r;
+  double f[9], best;
+  fm_status status;
+  if (!opt) {
+    fmi_message_set(msg, "out of memory");
+    return FM_ENOMEM;
+  }
+  c.pb = pb;
+  c.report = report;
+  fm_normalize_F(F, f);
+  report->map_switches = 0;
+  report->initial_cost = fmi_criterion_cost(pb, f);
+  nlopt_set_min_objective(opt, objective, &c);
+  nlopt_add_equality_constraint(opt, unit_norm, NULL, 1e-14);
+  nlopt_add_equality_constraint(opt, singular, NULL, 1e-14);
+  nlopt_set_ftol_rel(opt, cfg->tolerance);
+  nlopt_set_xtol_rel(opt, cfg->tolerance);
+  nlopt_set_maxeval(opt, cfg->max_evaluations);
+  r = nlopt_optimize(opt, f, &best);
+  nlopt_destroy(opt);
+  status = termination_of(r);
+  if (status < 0) {
+    fmi_message_set(msg, "NLopt SLSQP failed (nlopt result %d)", (int)r);
+    return status;
+  }
+  /* SLSQP satisfies det F = 0 to its tolerance: land exactly on rank 2. */
+  fm_closest_singular(f, F);
+  fm_normalize_F(F, F);
+  report->evaluations = report->iterations = c.evaluations;
+  report->cost = fmi_criterion_cost(pb, F);
+  report->termination = status;
+  return FM_OK;
+}

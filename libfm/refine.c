@@ -1,0 +1,110 @@
+/* Method nonlinear: the linear start refined by minimising a criterion
+ * (Sect. 3.4-3.6) in Hartley-normalised coordinates, with every distance
+ * kept in pixels (or in the given covariances' metric). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/* Isotropic normalisation for the optimiser: a similarity, so that pixel
+ * covariances map to scale^2 times themselves. */
+static double similarity(const fmi_point_stats *st, double T[9])
+{
+  if (fmi_normalization(FMI_NORM_ISOTROPIC, st, T) != FM_OK)
+    return 0;
+  return T[0];
+}
+
+static void transform(const double T[9], size_t n, const double *x,
+                      double *out)
+{
+  size_t i;
+  for (i = 0; i < n; i++) {
+    out[2 * i] = T[0] * x[2 * i] + T[2];
+    out[2 * i + 1] = T[4] * x[2 * i + 1] + T[5];
+  }
+}
+
+static void scale_covariances(size_t n, const double *cov, double s2,
+                              double *out)
+{
+  size_t k;
+  for (k = 0; k < 3 * n; k++)
+    out[k] = s2 * cov[k];
+}
+
+static fm_status minimise(fm_estimator *self, const fmi_problem *pb,
+                          double F[9], fmi_refine_report *report)
+{
+  fmi_refine_config cfg;
+  cfg.tolerance = self->options[FMI_EST_TOLERANCE].real;
+  cfg.max_evaluations = (int)self->options[FMI_EST_MAX_EVALUATIONS].integer;
+  cfg.switch_ratio = self->options[FMI_EST_MAP_SWITCH_RATIO].real;
+  if (pb->criterion == FMI_CRIT_ITERATIVE_LINEAR) {
+    if (self->options[FMI_EST_OPTIMIZER].integer != FMI_OPTIMIZER_MINPACK) {
+      fmi_message_set(self->message, "criterion 'iterative-linear' is its "
+                      "own algorithm: it takes no optimizer 'nlopt'");
+      return FM_EINVAL;
+    }
+    return fmi_refine_iterative(pb, &cfg, F, report, self->message);
+  }
+  if (self->options[FMI_EST_OPTIMIZER].integer == FMI_OPTIMIZER_NLOPT)
+    return fmi_refine_nlopt(pb, &cfg, F, report, self->message);
+  return fmi_refine_minpack(pb, &cfg, F, report, self->message);
+}
+
+fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
+                            const fmi_point_stats *st1,
+                            const fmi_point_stats *st2)
+{
+  double T1[9], T2[9], T1inv[9], T2inv[9], T2invT[9], Fn[9];
+  double s1 = similarity(st1, T1), s2 = similarity(st2, T2);
+  size_t n = r->n;
+  double *work = malloc((r->cov1 ? 10 : 4) * (n ? n : 1) * sizeof *work);
+  fmi_problem pb;
+  fm_status status;
+  if (!work) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  if (!(s1 > 0) || !(s2 > 0) || fmi_inverse3(T1, T1inv) != FM_OK ||
+      fmi_inverse3(T2, T2inv) != FM_OK) {
+    free(work);
+    fmi_message_set(self->message, "cannot normalise the points");
+    return FM_EDEGENERATE;
+  }
+  pb.n = n;
+  pb.x1 = work;
+  pb.x2 = work + 2 * n;
+  transform(T1, n, r->x1, work);
+  transform(T2, n, r->x2, work + 2 * n);
+  pb.cov1 = pb.cov2 = NULL;
+  pb.var1 = s1 * s1;
+  pb.var2 = s2 * s2;
+  if (r->cov1) {
+    scale_covariances(n, r->cov1, s1 * s1, work + 4 * n);
+    scale_covariances(n, r->cov2, s2 * s2, work + 7 * n);
+    pb.cov1 = work + 4 * n;
+    pb.cov2 = work + 7 * n;
+  }
+  pb.criterion = (int)self->options[FMI_EST_CRITERION].integer;
+  /* Fn = T2^-T F T1^-1, the start in normalised coordinates. */
+  fmi_transpose3(T2inv, T2invT);
+  fmi_mul3(T2invT, r->F[0], Fn);
+  fmi_mul3(Fn, T1inv, Fn);
+  fm_normalize_F(Fn, Fn);
+  memset(&r->refine, 0, sizeof r->refine);
+  status = minimise(self, &pb, Fn, &r->refine);
+  free(work);
+  if (status != FM_OK)
+    return status;
+  {
+    double T2t[9];
+    fmi_transpose3(T2, T2t);
+    fmi_mul3(T2t, Fn, r->F[0]);
+    fmi_mul3(r->F[0], T1, r->F[0]);
+  }
+  r->count = 1;
+  return fm_normalize_F(r->F[0], r->F[0]);
+}

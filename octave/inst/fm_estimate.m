@@ -21,7 +21,9 @@
 %   method gives 1 to 3; solutions(:,:,1) is F). info holds what
 %   `fmatrix --json` prints: method, normalization, seed, n, epipoles
 %   (.image1, .image2: homogeneous unit 3-vectors), condition_number
-%   (kappa = lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), residuals
+%   (kappa = lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), refinement
+%   (method nonlinear: criterion, optimizer, termination, iterations,
+%   evaluations, map_switches, initial_cost, cost; [] otherwise), residuals
 %   (.algebraic, .symmetric, .sampson, each with .mean, .rms, .max and
 %   .per_match, pixels but for the algebraic one) and options.
 %
@@ -29,11 +31,12 @@
 %   Names are those of libfm's options table (fm_options), matched ignoring
 %   case, '-' and '_': 'Method', 'enforce-rank2' and 'EnforceRank2' are all
 %   accepted. Values are strings, logicals or real scalars.
-%   method          7point|8point|8point-fixed|rank2 (default 8point)
+%   method          7point|8point|8point-fixed|rank2|nonlinear (default 8point)
 %                   7point: exact solution from 7 matches, Sect. 3.1;
 %                   8point: eigen analysis by SVD, Sect. 3.2.2, then rank 2;
 %                   8point-fixed: one coefficient fixed to 1, Sect. 3.2.1;
-%                   rank2: analytic method with the rank-2 constraint, 3.3.
+%                   rank2: analytic method with the rank-2 constraint, 3.3;
+%                   nonlinear: 'Initial' refined by minimising 'Criterion'.
 %   normalization   none|isotropic|affine (default isotropic)
 %                   coordinate normalisation before solving, Sect. 3.2.5.
 %   enforce-rank2   true|false (default true)
@@ -41,6 +44,23 @@
 %   rank-tolerance  [0, 0.1] (default 1e-10)
 %                   relative singular value of U_n below which the data
 %                   count as degenerate (Sect. 5.2).
+%   criterion       epipolar|sampson|reprojection|iterative-linear (default sampson)
+%                   what nonlinear minimises: distances to the epipolar
+%                   lines (eq. 15), Sampson (eq. 21), reprojection error
+%                   with the structure optimised out (eqs. 22-23, maximum
+%                   likelihood), or eq. 15 by reweighted 8-point (3.4.1).
+%   optimizer       minpack|nlopt (default minpack)
+%                   Levenberg-Marquardt over the 36-map parameterisation
+%                   (Sect. 3.4.2), or SLSQP over the unit 9-vector, det F = 0.
+%   initial         8point|8point-fixed|rank2 (default 8point)
+%                   the linear start of nonlinear.
+%   tolerance       [1e-15, 0.1] (default 1e-10)
+%                   relative change of cost and parameters that stops it.
+%   max-evaluations [1, 100000000] (default 1000)
+%                   most evaluations of the criterion.
+%   map-switch-ratio [0, 1] (default 0.5)
+%                   re-choose the map when its quality falls below this
+%                   share of the best map's; 0 never switches.
 %   seed            [0, 9007199254740991] (default 0)
 %                   seed of randomised methods; the linear ones ignore it.
 %
@@ -103,6 +123,23 @@ end
 %! for k = 1:size (S, 3)
 %!   assert (abs (det (S(:,:,k))) < 1e-12);
 %! end
+
+%!test
+%! % The nonlinear criteria: the true F from noise-free matches, and the
+%! % refinement reported.
+%! for c = {'epipolar', 'sampson', 'reprojection', 'iterative-linear'}
+%!   [F, ~, info] = fm_estimate (x1, x2, 'Method', 'nonlinear', 'Criterion', c{1});
+%!   assert (norm (F - Ft, 'fro') < 1e-8);
+%!   assert (info.refinement.criterion, c{1});
+%!   assert (info.refinement.cost <= info.refinement.initial_cost);
+%! end
+
+%!test
+%! [y1, y2] = fm_synth ('N', 60, 'Sigma', 1, 'Seed', 8);
+%! [~, ~, a] = fm_estimate (y1, y2, 'Method', 'nonlinear', 'Criterion', 'reprojection');
+%! [~, ~, b] = fm_estimate (y1, y2, 'Method', 'nonlinear', 'Criterion', 'reprojection', 'Optimizer', 'nlopt');
+%! assert (b.refinement.cost, a.refinement.cost, 1e-6 * a.refinement.cost);
+%! assert (a.refinement.termination, 'converged');
 
 %!error <needs at least 8 matches> fm_estimate (x1(1:7,:), x2(1:7,:))
 %!error id=fmatrix:tooFewMatches fm_estimate (x1(1:6,:), x2(1:6,:), 'Method', '7point')

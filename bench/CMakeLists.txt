@@ -1,4 +1,5 @@
 # Benchmarks: built with the project, run by hand (they are not tests).
-#   build/bench/bench_linear [SECONDS]
-add_executable(bench_linear bench_linear.c)
-target_link_libraries(bench_linear PRIVATE fmatrix fm_warnings)
+#   build/bench/bench_speed [SECONDS]       time per call of every method
+#   bench/compare_opencv.py, bench/accuracy.py   peers and the KCR bound
+add_executable(bench_speed bench_speed.c)
+target_link_libraries(bench_speed PRIVATE fmatrix fm_warnings)

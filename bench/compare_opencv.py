@@ -13,7 +13,6 @@ the same synthetic scenes made by libfm's generator:
 - accuracy: the RMS symmetric epipolar distance of the noise-free matches
   under each estimate (pixels; 0 is perfect), averaged over many noise draws.
 """
-import ctypes as C
 import statistics
 import sys
 import time
@@ -21,51 +20,17 @@ import time
 import cv2
 import numpy as np
 
-lib = C.CDLL(sys.argv[1] if len(sys.argv) > 1 else "build/libfm/libfmatrix.so")
-vp, dp = C.c_void_p, C.POINTER(C.c_double)
-lib.fm_synth_new.restype = vp
-lib.fm_estimator_new.restype = vp
-lib.fm_synth_set_string.argtypes = [vp, C.c_char_p, C.c_char_p]
-lib.fm_estimator_set_string.argtypes = [vp, C.c_char_p, C.c_char_p]
-lib.fm_synth_generate.argtypes = [vp, dp, dp, C.c_void_p, C.c_void_p, dp]
-lib.fm_estimate.argtypes = [vp, C.c_size_t, dp, dp, C.POINTER(vp)]
-lib.fm_result_get_F.argtypes = [vp, dp]
-lib.fm_result_free.argtypes = [vp]
-lib.fm_version_string.restype = C.c_char_p
+from libfm_ctypes import Libfm
 
-
-def ptr(a):
-    return a.ctypes.data_as(dp)
+fm = Libfm(sys.argv[1] if len(sys.argv) > 1 else "build/libfm/libfmatrix.so")
 
 
 def scene(n, sigma, seed, forward=False):
-    """(x1, x2, F) from libfm's generator: n x 2 arrays and the true F."""
-    s = lib.fm_synth_new()
     opts = {"n": n, "sigma": sigma, "seed": seed}
     if forward:
-        opts.update({"baseline-x": 0.15, "baseline-y": -0.1, "baseline-z": 1,
+        opts.update({"baseline_x": 0.15, "baseline_y": -0.1, "baseline_z": 1,
                      "pan": 2})
-    for k, v in opts.items():
-        assert lib.fm_synth_set_string(s, k.encode(), str(v).encode()) == 0
-    x1, x2, F = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros(9)
-    assert lib.fm_synth_generate(s, ptr(x1), ptr(x2), None, None, ptr(F)) == 0
-    return x1, x2, F.reshape(3, 3)
-
-
-class Libfm:
-    def __init__(self, method):
-        self.e = lib.fm_estimator_new()
-        assert lib.fm_estimator_set_string(self.e, b"method", method.encode()) == 0
-
-    def __call__(self, x1, x2):
-        r = vp()
-        status = lib.fm_estimate(self.e, len(x1), ptr(x1), ptr(x2), C.byref(r))
-        if status != 0:
-            return None
-        F = np.zeros(9)
-        lib.fm_result_get_F(r, ptr(F))
-        lib.fm_result_free(r)
-        return F.reshape(3, 3)
+    return fm.scene(**opts)
 
 
 def opencv(flag):
@@ -97,28 +62,25 @@ def time_call(f, x1, x2):
 
 
 def main():
-    print(f"libfm {lib.fm_version_string().decode()}, OpenCV {cv2.__version__}")
+    print(f"libfm {fm.version()}, OpenCV {cv2.__version__}")
     print("\ntime per call, microseconds (median of 7 batches)")
     print(f"{'case':<14}{'libfm':>12}{'OpenCV':>12}")
     cases = [("7point", 7, cv2.FM_7POINT), ("8point", 8, cv2.FM_8POINT),
              ("8point", 100, cv2.FM_8POINT), ("8point", 10000, cv2.FM_8POINT)]
     for method, n, flag in cases:
         x1, x2, _ = scene(n, 0.5, 1)
-        t_fm = time_call(Libfm(method), x1, x2)
+        t_fm = time_call(fm.estimator(method=method), x1, x2)
         t_cv = time_call(opencv(flag), x1, x2)
         print(f"{method + ' n=' + str(n):<14}{t_fm:>12.1f}{t_cv:>12.1f}")
 
     trials = 300
     print(f"\naccuracy: RMS symmetric distance of the noise-free matches under "
           f"the estimate, px, mean of {trials} draws (standard error in ())")
-    estimators = [("libfm 8point", Libfm("8point")),
-                  ("libfm 8point-fixed", Libfm("8point-fixed")),
-                  ("libfm rank2", Libfm("rank2")),
-                  ("libfm 8point none", None),
+    estimators = [("libfm 8point", fm.estimator(method="8point")),
+                  ("libfm 8point-fixed", fm.estimator(method="8point-fixed")),
+                  ("libfm rank2", fm.estimator(method="rank2")),
+                  ("libfm 8point none", fm.estimator(method="8point", normalization="none")),
                   ("OpenCV FM_8POINT", opencv(cv2.FM_8POINT))]
-    raw = Libfm("8point")
-    lib.fm_estimator_set_string(raw.e, b"normalization", b"none")
-    estimators[3] = ("libfm 8point none", raw)
     for forward in (False, True):
         for n in (15, 50, 200):
             for sigma in (0.5, 1.0, 2.0):

@@ -31,8 +31,8 @@ static void usage(FILE *out)
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
-          "degenerate data), 2 bad command line, 3 unreadable or malformed\n"
-          "input. See fmatrix(1).\n");
+          "degenerate data), 2 bad command line (or options that do not go\n"
+          "together), 3 unreadable or malformed input. See fmatrix(1).\n");
 }
 
 typedef struct run_options {
@@ -271,7 +271,8 @@ int main(int argc, char **argv)
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts.path ? opts.path : "<stdin>",
               fm_estimator_message(e), fm_status_string(status));
-    code = CLI_EXIT_FAILURE;
+    /* Options that do not go together are a bad command line. */
+    code = status == FM_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
   } else {
     double seconds = seconds_now() - start, F[9];
     if (opts.json) {

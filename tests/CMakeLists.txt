@@ -26,7 +26,7 @@ set_tests_properties(test_realdata PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line cases (tests/cli/cli_tests.sh), one CTest test each.
 if(FM_BUILD_CLI)
-  set(FM_CLI_CASES help version golden pipeline stdin json comments bad-lines
+  set(FM_CLI_CASES help version golden pipeline nonlinear stdin json comments bad-lines
       missing-file too-few degenerate usage equals-form fmsynth)
   foreach(c ${FM_CLI_CASES})
     add_test(NAME cli_${c}

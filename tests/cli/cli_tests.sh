@@ -73,6 +73,29 @@ pipeline)
   # The header of fmsynth's output holds the same true F.
   grep '^#   ' m.txt | sed 's/^#//' > header.txt
   same_numbers header.txt true.txt 0 || fail "header F differs from --F" ;;
+nonlinear)
+  # Noise-free matches: every criterion and optimizer gives the true F.
+  "$fmsynth" --n 40 --seed 6 --F true.txt > m.txt
+  for criterion in epipolar sampson reprojection iterative-linear; do
+    "$fmatrix" --method nonlinear --criterion "$criterion" m.txt > est.txt || fail "$criterion failed"
+    same_numbers est.txt true.txt 1e-9 || fail "$criterion: F differs from the truth"
+  done
+  "$fmatrix" --method nonlinear --criterion reprojection --optimizer nlopt m.txt > est.txt || fail "nlopt failed"
+  same_numbers est.txt true.txt 1e-8 || fail "nlopt: F differs from the truth"
+  "$fmsynth" --n 60 --seed 6 --sigma 1 > noisy.txt
+  run "$fmatrix" --json --method nonlinear --criterion reprojection noisy.txt; expect_code 0
+  for key in '"refinement": {"criterion": "reprojection"' '"optimizer": "minpack"' \
+             '"termination": "converged"' '"iterations"' '"map_switches"' '"initial_cost"'; do
+    grep -qF -- "$key" out.txt || fail "JSON lacks $key"
+  done
+  run "$fmatrix" --json noisy.txt; expect_code 0
+  grep -qF '"refinement": null' out.txt || fail "linear methods must report no refinement"
+  run "$fmatrix" --verbose --method nonlinear noisy.txt; expect_code 0
+  expect_err "criterion sampson by minpack: converged"
+  run "$fmatrix" --method nonlinear --criterion iterative-linear --optimizer nlopt noisy.txt
+  expect_code 2; expect_err "takes no optimizer 'nlopt'"; expect_no_stdout
+  run "$fmatrix" --method nonlinear --criterion gold noisy.txt
+  expect_code 2; expect_err "takes one of epipolar|sampson|reprojection|iterative-linear" ;;
 stdin)
   "$fmsynth" --n 20 --seed 2 > m.txt
   "$fmatrix" m.txt > a.txt && "$fmatrix" - < m.txt > b.txt && "$fmatrix" < m.txt > c.txt || fail "run failed"

@@ -45,31 +45,27 @@ static int read_line(FILE *f, char **buf, size_t *cap)
   }
 }
 
-static int append_match(cli_matches *m, size_t *cap, const double v[4])
+/* Appends a row of `columns` values to a growing array. */
+static int append_row(double **values, size_t *n, size_t *cap, int columns,
+                      const double *row)
 {
-  if (m->n == *cap) {
+  if (*n == *cap) {
     size_t bigger = *cap ? 2 * *cap : 64;
-    double *a = realloc(m->x1, 2 * bigger * sizeof *a);
-    double *b;
+    double *a = realloc(*values, bigger * (size_t)columns * sizeof *a);
     if (!a)
       return 0;
-    m->x1 = a;
-    if (!(b = realloc(m->x2, 2 * bigger * sizeof *b)))
-      return 0;
-    m->x2 = b;
+    *values = a;
     *cap = bigger;
   }
-  m->x1[2 * m->n] = v[0];
-  m->x1[2 * m->n + 1] = v[1];
-  m->x2[2 * m->n] = v[2];
-  m->x2[2 * m->n + 1] = v[3];
-  m->n++;
+  memcpy(*values + *n * (size_t)columns, row, (size_t)columns * sizeof *row);
+  (*n)++;
   return 1;
 }
 
-/* Parses "x1 y1 x2 y2 [# comment]". Returns 1 for a match, 0 for a blank or
- * comment line, -1 with *what set for a malformed one. */
-static int parse_match_line(char *line, double v[4], const char **what)
+/* Parses `columns` numbers and an optional "# comment". Returns 1 for a
+ * row, 0 for a blank or comment line, -1 with *why set for a malformed
+ * one. */
+static int parse_line(char *line, int columns, double *v, const char **why)
 {
   char *p = line, *end;
   int k;
@@ -79,49 +75,66 @@ static int parse_match_line(char *line, double v[4], const char **what)
   p += strspn(p, " \t\r\n");
   if (*p == '\0')
     return 0;
-  for (k = 0; k < 4; k++) {
+  for (k = 0; k < columns; k++) {
     errno = 0;
     v[k] = strtod(p, &end);
     if (end == p) {
-      *what = k == 0 ? "expected four numbers 'x1 y1 x2 y2'"
-                     : "expected four numbers 'x1 y1 x2 y2', found fewer";
+      *why = k == 0 ? "expected" : "found fewer";
       return -1;
     }
     if (!isfinite(v[k])) {
-      *what = "coordinate is NaN or infinite";
+      *why = "coordinate is NaN or infinite";
       return -1;
     }
     if (*end != '\0' && !strchr(" \t\r\n", *end)) {
-      *what = "malformed number";
+      *why = "malformed number";
       return -1;
     }
     p = end;
   }
   p += strspn(p, " \t\r\n");
   if (*p != '\0') {
-    *what = "more than four values on the line";
+    *why = "more";
     return -1;
   }
   return 1;
 }
 
-int cli_read_matches(const char *prog, const char *path, cli_matches *out)
+/* The message for a malformed line. */
+static void line_error(const char *prog, const char *name, size_t lineno,
+                       int columns, const char *what, const char *why)
+{
+  if (strcmp(why, "expected") == 0)
+    cli_error(prog, "%s:%zu: expected %d numbers '%s'", name, lineno, columns,
+              what);
+  else if (strcmp(why, "found fewer") == 0)
+    cli_error(prog, "%s:%zu: expected %d numbers '%s', found fewer", name,
+              lineno, columns, what);
+  else if (strcmp(why, "more") == 0)
+    cli_error(prog, "%s:%zu: more than %d values on the line", name, lineno,
+              columns);
+  else
+    cli_error(prog, "%s:%zu: %s", name, lineno, why);
+}
+
+int cli_read_numbers(const char *prog, const char *path, int columns,
+                     const char *what, size_t *n, double **values)
 {
   int from_stdin = !path || strcmp(path, "-") == 0;
   const char *name = from_stdin ? "<stdin>" : path;
   FILE *f = from_stdin ? stdin : fopen(path, "r");
   char *line = NULL;
-  size_t cap = 0, match_cap = 0, lineno = 0;
+  size_t cap = 0, rows_cap = 0, lineno = 0;
   int ok = 1, got;
-  out->n = 0;
-  out->x1 = out->x2 = NULL;
+  *n = 0;
+  *values = NULL;
   if (!f) {
     cli_error(prog, "%s: cannot open: %s", name, strerror(errno));
     return 0;
   }
   while (ok && (got = read_line(f, &line, &cap)) != 0) {
-    double v[4];
-    const char *what = NULL;
+    double v[8];
+    const char *why = NULL;
     int kind;
     lineno++;
     if (got < 0) {
@@ -129,11 +142,11 @@ int cli_read_matches(const char *prog, const char *path, cli_matches *out)
       ok = 0;
       break;
     }
-    kind = parse_match_line(line, v, &what);
+    kind = parse_line(line, columns, v, &why);
     if (kind < 0) {
-      cli_error(prog, "%s:%zu: %s", name, lineno, what);
+      line_error(prog, name, lineno, columns, what, why);
       ok = 0;
-    } else if (kind > 0 && !append_match(out, &match_cap, v)) {
+    } else if (kind > 0 && !append_row(values, n, &rows_cap, columns, v)) {
       cli_error(prog, "%s:%zu: out of memory", name, lineno);
       ok = 0;
     }
@@ -145,9 +158,38 @@ int cli_read_matches(const char *prog, const char *path, cli_matches *out)
   free(line);
   if (!from_stdin)
     fclose(f);
-  if (!ok)
-    cli_matches_free(out);
+  if (!ok) {
+    free(*values);
+    *values = NULL;
+    *n = 0;
+  }
   return ok;
+}
+
+int cli_read_matches(const char *prog, const char *path, cli_matches *out)
+{
+  double *rows;
+  size_t i;
+  out->n = 0;
+  out->x1 = out->x2 = NULL;
+  if (!cli_read_numbers(prog, path, 4, "x1 y1 x2 y2", &out->n, &rows))
+    return 0;
+  out->x1 = malloc((out->n ? 2 * out->n : 1) * sizeof *out->x1);
+  out->x2 = malloc((out->n ? 2 * out->n : 1) * sizeof *out->x2);
+  if (!out->x1 || !out->x2) {
+    free(rows);
+    cli_matches_free(out);
+    cli_error(prog, "out of memory");
+    return 0;
+  }
+  for (i = 0; i < out->n; i++) {
+    out->x1[2 * i] = rows[4 * i];
+    out->x1[2 * i + 1] = rows[4 * i + 1];
+    out->x2[2 * i] = rows[4 * i + 2];
+    out->x2[2 * i + 1] = rows[4 * i + 3];
+  }
+  free(rows);
+  return 1;
 }
 
 void cli_matches_free(cli_matches *m)

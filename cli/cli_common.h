@@ -30,6 +30,12 @@ typedef struct cli_matches {
   double *x1, *x2;
 } cli_matches;
 
+/* Reads lines of `columns` numbers from path (see cli_read_matches for the
+ * syntax) into a new array of n x columns values. `what` names a line's
+ * contents in errors ("x1 y1 x2 y2"). */
+int cli_read_numbers(const char *prog, const char *path, int columns,
+                     const char *what, size_t *n, double **values);
+
 /* Reads "x1 y1 x2 y2" lines from path ("-" or NULL for stdin; '#' starts a
  * comment, blank lines are skipped). On failure prints
  * "PROG: error: FILE:LINE: what" and returns 0. */

@@ -28,6 +28,10 @@ static void usage(FILE *out)
           "              condition number, options, timing\n"
           "  --verbose   also print a summary (method, epipoles, residuals)\n"
           "              to standard error\n"
+          "  --covariances FILE\n"
+          "              per-match point covariances, pixels^2, one line\n"
+          "              'vx1 cxy1 vy1 vx2 cxy2 vy2' per match (method\n"
+          "              nonlinear: Mahalanobis distances)\n"
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
@@ -36,7 +40,7 @@ static void usage(FILE *out)
 }
 
 typedef struct run_options {
-  const char *path;
+  const char *path, *covariances;
   int json, verbose;
 } run_options;
 
@@ -71,6 +75,11 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
       opts->json = 1;
     } else if (strcmp(arg, "--verbose") == 0) {
       opts->verbose = 1;
+    } else if (strcmp(arg, "--covariances") == 0 && i + 1 < argc) {
+      opts->covariances = argv[++i];
+    } else if (strcmp(arg, "--covariances") == 0) {
+      cli_error(prog, "option --covariances needs a file name");
+      return CLI_EXIT_USAGE;
     } else if (strcmp(arg, "--") == 0 && i + 1 < argc && !opts->path) {
       opts->path = argv[++i];
     } else if ((arg[0] != '-' || strcmp(arg, "-") == 0) && !opts->path) {
@@ -244,10 +253,41 @@ static void print_summary(FILE *out, const fm_result *r)
   }
 }
 
+/* The covariance file: as many rows of 6 as there are matches, split into
+ * the two images' n x 3 arrays. */
+static int read_covariances(const char *path, size_t n, double **cov1,
+                            double **cov2)
+{
+  double *rows;
+  size_t rows_n, i;
+  if (!cli_read_numbers(prog, path, 6, "vx1 cxy1 vy1 vx2 cxy2 vy2", &rows_n,
+                        &rows))
+    return 0;
+  if (rows_n != n) {
+    cli_error(prog, "%s: %zu covariance rows for %zu matches", path, rows_n, n);
+    free(rows);
+    return 0;
+  }
+  *cov1 = malloc((n ? 3 * n : 1) * sizeof **cov1);
+  *cov2 = malloc((n ? 3 * n : 1) * sizeof **cov2);
+  if (!*cov1 || !*cov2) {
+    free(rows);
+    cli_error(prog, "out of memory");
+    return 0;
+  }
+  for (i = 0; i < 3 * n; i++) {
+    (*cov1)[i] = rows[6 * (i / 3) + i % 3];
+    (*cov2)[i] = rows[6 * (i / 3) + 3 + i % 3];
+  }
+  free(rows);
+  return 1;
+}
+
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, 0, 0};
+  run_options opts = {NULL, NULL, 0, 0};
+  double *cov1 = NULL, *cov2 = NULL;
   cli_matches m;
   fm_result *r = NULL;
   fm_status status;
@@ -266,8 +306,16 @@ int main(int argc, char **argv)
     fm_estimator_free(e);
     return CLI_EXIT_INPUT;
   }
+  if (opts.covariances &&
+      !read_covariances(opts.covariances, m.n, &cov1, &cov2)) {
+    free(cov1);
+    free(cov2);
+    cli_matches_free(&m);
+    fm_estimator_free(e);
+    return CLI_EXIT_INPUT;
+  }
   start = seconds_now();
-  status = fm_estimate(e, m.n, m.x1, m.x2, &r);
+  status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts.path ? opts.path : "<stdin>",
               fm_estimator_message(e), fm_status_string(status));
@@ -286,6 +334,8 @@ int main(int argc, char **argv)
     code = CLI_EXIT_OK;
   }
   fm_result_free(r);
+  free(cov1);
+  free(cov2);
   cli_matches_free(&m);
   fm_estimator_free(e);
   return code;

@@ -3,6 +3,7 @@
 % SYNOPSIS
 %   F = fm_estimate (x1, x2)
 %   [F, solutions, info] = fm_estimate (x1, x2, name, value, ...)
+%   [F, solutions, info] = fm_estimate (x1, x2, C1, C2, name, value, ...)
 %
 % DESCRIPTION
 %   Estimates the fundamental matrix F from n matches: row i of the n-by-2
@@ -15,6 +16,9 @@
 %   with the images swapped, so its F is the transpose of this one). F has
 %   unit Frobenius norm and its entry of largest magnitude is positive.
 %   Coordinates are normalised inside every method and F is mapped back.
+%   C1 and C2 (n-by-3: var_x, cov_xy, var_y in pixels^2 for each match)
+%   give per-point covariances; method nonlinear then minimises Mahalanobis
+%   distances (Sect. 3.6), the other methods reject them.
 %   Data that do not determine F raise an error; no F is returned.
 %
 %   solutions is 3-by-3-by-k: every solution the method found (the 7-point
@@ -141,6 +145,16 @@ end
 %! assert (b.refinement.cost, a.refinement.cost, 1e-6 * a.refinement.cost);
 %! assert (a.refinement.termination, 'converged');
 
+%!test
+%! % Isotropic covariances 4 I leave the minimiser unchanged.
+%! [y1, y2] = fm_synth ('N', 50, 'Sigma', 1, 'Seed', 9);
+%! A = fm_estimate (y1, y2, 'Method', 'nonlinear', 'Criterion', 'reprojection');
+%! C = repmat ([4 0 4], 50, 1);
+%! B = fm_estimate (y1, y2, C, C, 'Method', 'nonlinear', 'Criterion', 'reprojection');
+%! assert (norm (A - B, 'fro') < 1e-9);
+
+%!error id=fmatrix:invalidInput fm_estimate (x1, x2, repmat ([1 0 1], 40, 1), repmat ([1 0 1], 40, 1))
+%!error id=fmatrix:sizeMismatch fm_estimate (x1, x2, ones (3), ones (3), 'Method', 'nonlinear')
 %!error <needs at least 8 matches> fm_estimate (x1(1:7,:), x2(1:7,:))
 %!error id=fmatrix:tooFewMatches fm_estimate (x1(1:6,:), x2(1:6,:), 'Method', '7point')
 %!error id=fmatrix:sizeMismatch fm_estimate (x1, x2(1:10,:))
@@ -152,7 +166,8 @@ end
 %!error id=fmatrix:invalidOption fm_estimate (x1, x2, 'Method', '9point')
 %!error id=fmatrix:invalidOption fm_estimate (x1, x2, 'Method')
 %!error id=fmatrix:invalidOption fm_estimate (x1, x2, 'RankTolerance', [1 2])
-%!error id=fmatrix:invalidOption fm_estimate (x1, x2, 3, 4)
+%!error id=fmatrix:invalidOption fm_estimate (x1, x2, 'Method', '8point', 3, 4)
+%!error id=fmatrix:invalidInput fm_estimate (x1, x2, 3, 4)
 %!error id=fmatrix:usage fm_estimate (x1)
 %!error id=fmatrix:usage [a, b, c, d] = fm_estimate (x1, x2)
 %!error id=fmatrix:nonFinite fm_estimate ([x1(1:39,:); NaN 1], x2)

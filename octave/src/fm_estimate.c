@@ -1,4 +1,5 @@
-/* [F, solutions, info] = fm_estimate (x1, x2, name, value, ...) */
+/* [F, solutions, info] = fm_estimate (x1, x2, name, value, ...)
+ * [F, solutions, info] = fm_estimate (x1, x2, C1, C2, name, value, ...) */
 #include <stdio.h>
 
 #include "fm_mex.h"
@@ -138,27 +139,39 @@ static mxArray *solutions_array(const fm_result *r)
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-  size_t n1, n2;
-  double *x1, *x2, F[9];
+  size_t n1, n2, nc1, nc2;
+  double *x1, *x2, *cov1 = NULL, *cov2 = NULL, F[9];
+  int first_option = 2;
   fm_estimator *e;
   fm_result *r = NULL;
   fmx_options_target target;
   fmx_error err;
   fm_status status;
   fmx_check_nargs(fn, nrhs, 2, -1, nlhs, 3,
-                  "[F, solutions, info] = fm_estimate (x1, x2, name, value, ...)");
+                  "[F, solutions, info] = fm_estimate (x1, x2, [C1, C2,] "
+                  "name, value, ...)");
   x1 = fmx_points(prhs[0], "x1", &n1);
   x2 = fmx_points(prhs[1], "x2", &n2);
   if (n1 != n2)
     fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  if (nrhs >= 4 && !mxIsChar(prhs[2])) {
+    /* Per-match covariances, n x 3 (var_x, cov_xy, var_y) per image. */
+    cov1 = fmx_rows(prhs[2], "C1", 3, &nc1);
+    cov2 = fmx_rows(prhs[3], "C2", 3, &nc2);
+    if (nc1 != n1 || nc2 != n1)
+      fmx_fail("sizeMismatch", "C1 and C2 must have a row per match (%zu)",
+               n1);
+    first_option = 4;
+  }
   if (!(e = fm_estimator_new()))
     fmx_fail("outOfMemory", "out of memory");
   target = fmx_estimator_target(e);
-  if (!fmx_apply_options(&target, nrhs - 2, prhs + 2, &err)) {
+  if (!fmx_apply_options(&target, nrhs - first_option, prhs + first_option,
+                         &err)) {
     fm_estimator_free(e);
     fmx_raise(&err);
   }
-  status = fm_estimate(e, n1, x1, x2, &r);
+  status = fm_estimate_weighted(e, n1, x1, x2, cov1, cov2, &r);
   if (status != FM_OK) {
     fmx_status_error(&err, status, fm_estimator_message(e));
     fm_estimator_free(e);

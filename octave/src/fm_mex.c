@@ -26,7 +26,8 @@ void fmx_fail(const char *id, const char *fmt, ...)
 static const char *status_id(fm_status status)
 {
   switch (status) {
-  case FM_OK: return "ok";
+  case FM_OK: case FM_CONVERGED: case FM_STOP_GRADIENT: case FM_STOP_MAXEVAL:
+  case FM_STOP_PRECISION: return "ok";
   case FM_EINVAL: return "invalidInput";
   case FM_ENOMEM: return "outOfMemory";
   case FM_ETOOFEW: return "tooFewMatches";
@@ -61,25 +62,31 @@ static int is_real_double(const mxArray *a)
   return mxIsDouble(a) && !mxIsComplex(a) && !mxIsSparse(a);
 }
 
-double *fmx_points(const mxArray *a, const char *name,
-                   size_t *n)
+double *fmx_rows(const mxArray *a, const char *name, size_t cols, size_t *n)
 {
-  size_t rows, i;
+  size_t rows, i, j;
   const double *in;
   double *out;
   if (!is_real_double(a) || mxGetNumberOfDimensions(a) != 2 ||
-      (mxGetN(a) != 2 && !mxIsEmpty(a)))
-    fmx_fail("invalidInput", "%s must be an n-by-2 real double matrix "
-             "of pixel coordinates", name);
+      (mxGetN(a) != cols && !mxIsEmpty(a)))
+    fmx_fail("invalidInput", "%s must be an n-by-%zu real double matrix",
+             name, cols);
   rows = mxIsEmpty(a) ? 0 : mxGetM(a);
   in = mxGetPr(a);
-  out = mxMalloc((rows ? 2 * rows : 1) * sizeof *out);
-  for (i = 0; i < rows; i++) {
-    out[2 * i] = in[i];
-    out[2 * i + 1] = in[rows + i];
-  }
+  out = mxMalloc((rows ? cols * rows : 1) * sizeof *out);
+  for (i = 0; i < rows; i++)
+    for (j = 0; j < cols; j++)
+      out[cols * i + j] = in[i + rows * j];
   *n = rows;
   return out;
+}
+
+double *fmx_points(const mxArray *a, const char *name, size_t *n)
+{
+  if (!is_real_double(a) || (mxGetN(a) != 2 && !mxIsEmpty(a)))
+    fmx_fail("invalidInput", "%s must be an n-by-2 real double matrix of "
+             "pixel coordinates", name);
+  return fmx_rows(a, name, 2, n);
 }
 
 void fmx_matrix(const mxArray *a, const char *name,

@@ -35,6 +35,8 @@ void fmx_check_nargs(const char *fn, int nrhs, int min, int max, int nlhs,
  * pass: the library reports them. */
 double *fmx_points(const mxArray *a, const char *name,
                    size_t *n);
+/* The same for an n x cols matrix (cols 1..8). */
+double *fmx_rows(const mxArray *a, const char *name, size_t cols, size_t *n);
 /* A real double matrix of the given size, copied row-major into out. */
 void fmx_matrix(const mxArray *a, const char *name,
                 size_t rows, size_t cols, double *out);

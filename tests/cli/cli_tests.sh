@@ -94,6 +94,22 @@ nonlinear)
   expect_err "criterion sampson by minpack: converged"
   run "$fmatrix" --method nonlinear --criterion iterative-linear --optimizer nlopt noisy.txt
   expect_code 2; expect_err "takes no optimizer 'nlopt'"; expect_no_stdout
+  # Covariances: 4 I everywhere gives the unweighted minimiser.
+  awk '!/^#/ { print "4 0 4 4 0 4" }' noisy.txt > cov.txt
+  "$fmatrix" --method nonlinear --criterion reprojection noisy.txt > a.txt
+  "$fmatrix" --method nonlinear --criterion reprojection --covariances cov.txt noisy.txt > b.txt || fail "covariances failed"
+  same_numbers a.txt b.txt 1e-9 || fail "isotropic covariances change F"
+  head -5 cov.txt > short.txt
+  run "$fmatrix" --method nonlinear --covariances short.txt noisy.txt
+  expect_code 3; expect_err "short.txt: 5 covariance rows for 60 matches"
+  printf '1 0 1 1 0\n' > bad.txt
+  run "$fmatrix" --method nonlinear --covariances bad.txt noisy.txt
+  expect_code 3; expect_err "bad.txt:1: expected 6 numbers"
+  awk '!/^#/ { print "1 2 1 1 0 1" }' noisy.txt > indefinite.txt
+  run "$fmatrix" --method nonlinear --covariances indefinite.txt noisy.txt
+  expect_code 2; expect_err "not positive definite"
+  run "$fmatrix" --covariances cov.txt noisy.txt
+  expect_code 2; expect_err "nonlinear only"
   run "$fmatrix" --method nonlinear --criterion gold noisy.txt
   expect_code 2; expect_err "takes one of epipolar|sampson|reprojection|iterative-linear" ;;
 stdin)
@@ -118,11 +134,11 @@ comments)
   "$fmatrix" plain.txt > a.txt && "$fmatrix" fancy.txt > b.txt || fail "run failed: $(cat err.txt 2>/dev/null)"
   cmp -s a.txt b.txt || fail "comments change the result" ;;
 bad-lines)
-  input_error '1 2 3 4\n1 2 3\n' 2 "expected four numbers 'x1 y1 x2 y2', found fewer"
-  input_error '# c\n\nabc 1 2 3\n' 3 "expected four numbers"
+  input_error '1 2 3 4\n1 2 3\n' 2 "expected 4 numbers 'x1 y1 x2 y2', found fewer"
+  input_error '# c\n\nabc 1 2 3\n' 3 "expected 4 numbers"
   input_error '1 2 3 4x\n' 1 "malformed number"
   input_error '1 2 3 4\n1,5 2 3 4\n' 2 "malformed number"
-  input_error '1 2 3 4 5\n' 1 "more than four values"
+  input_error '1 2 3 4 5\n' 1 "more than 4 values"
   input_error '1 2 3 4\n5 6 7 8\nnan 1 2 3\n' 3 "coordinate is NaN or infinite"
   input_error '1 2 inf 3\n' 1 "coordinate is NaN or infinite"
   input_error '1 2 3 1e999\n' 1 "coordinate is NaN or infinite" ;;

@@ -110,6 +110,85 @@ static void choice_is_best(void)
   }
 }
 
+/* Determinant of an 8x8 matrix (row-major) by elimination with partial
+ * pivoting. */
+static double det8(double A[64])
+{
+  double det = 1;
+  int i, j, k;
+  for (k = 0; k < 8; k++) {
+    int pivot = k;
+    for (i = k + 1; i < 8; i++)
+      if (fabs(A[8 * i + k]) > fabs(A[8 * pivot + k]))
+        pivot = i;
+    if (A[8 * pivot + k] == 0)
+      return 0;
+    if (pivot != k) {
+      for (j = 0; j < 8; j++) {
+        double t = A[8 * k + j];
+        A[8 * k + j] = A[8 * pivot + j];
+        A[8 * pivot + j] = t;
+      }
+      det = -det;
+    }
+    det *= A[8 * k + k];
+    for (i = k + 1; i < 8; i++) {
+      double f = A[8 * i + k] / A[8 * k + k];
+      for (j = k; j < 8; j++)
+        A[8 * i + j] -= f * A[8 * k + j];
+    }
+  }
+  return det;
+}
+
+/* F of the 8 parameters (x, y, x', y', a, b, c, d) of map (i0, j0): the
+ * 7-parameter map with a fixed, scaled by a. */
+static void F_of_eight(int i0, int j0, const double q[8], double F[9])
+{
+  fmi_map map = {i0, j0, 0};
+  const double p[7] = {q[0], q[1], q[2], q[3], q[5] / q[4], q[6] / q[4],
+                       q[7] / q[4]};
+  int e;
+  fmi_map_to_F(&map, p, F);
+  for (e = 0; e < 9; e++)
+    F[e] *= q[4];
+}
+
+/* The quality of Sect. 3.4.2 is the norm of the nine 8x8 minors of the 9x8
+ * Jacobian dF/dp (eq. (20)), with a, b, c, d scaled so that the largest is
+ * 1: checked against that definition with a finite-difference Jacobian. */
+static void quality_is_norm_of_minors(void)
+{
+  const double q[8] = {0.7, -1.4, 2.1, 0.3, 1.0, -0.6, 0.45, 0.8};
+  int i0, j0, k, e, r;
+  for (i0 = 0; i0 < 3; i0++)
+    for (j0 = 0; j0 < 3; j0++) {
+      double J[72], F[9], norm2 = 0;
+      fmi_map map = {i0, j0, 0};
+      for (k = 0; k < 8; k++) {
+        double a[8], Fp[9], Fm[9], h = 1e-6;
+        memcpy(a, q, sizeof a);
+        a[k] += h;
+        F_of_eight(i0, j0, a, Fp);
+        a[k] -= 2 * h;
+        F_of_eight(i0, j0, a, Fm);
+        for (e = 0; e < 9; e++)
+          J[8 * e + k] = (Fp[e] - Fm[e]) / (2 * h);
+      }
+      for (r = 0; r < 9; r++) {
+        double M[64], d;
+        int row = 0;
+        for (e = 0; e < 9; e++)
+          if (e != r)
+            memcpy(&M[8 * row++], &J[8 * e], 8 * sizeof(double));
+        d = det8(M); /* in place: once */
+        norm2 += d * d;
+      }
+      F_of_eight(i0, j0, q, F);
+      CHECK_NEAR(fmi_map_quality(F, &map), sqrt(norm2), 1e-7 * sqrt(norm2));
+    }
+}
+
 int main(void)
 {
   scene s;
@@ -121,5 +200,6 @@ int main(void)
   jacobian_every_map();
   epipole_at_infinity();
   choice_is_best();
+  quality_is_norm_of_minors();
   return test_finish("test_param");
 }

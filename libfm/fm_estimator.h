@@ -153,7 +153,8 @@ FM_API fm_status fm_result_residual_stats(const fm_result *self,
                                           fm_distance distance, double *mean,
                                           double *rms, double *max);
 /* Condition number kappa = lambda_1 / lambda_8 of U_n^T U_n in the
- * normalised coordinates the method worked in, Sect. 3.2.5. */
+ * normalised coordinates the method worked in, Sect. 3.2.5 (for method
+ * "nonlinear", of its linear start). */
 FM_API double fm_result_condition_number(const fm_result *self);
 /* The method and normalisation that produced the result (option values). */
 FM_API const char *fm_result_method(const fm_result *self);

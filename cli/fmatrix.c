@@ -331,6 +331,11 @@ int main(int argc, char **argv)
     }
     if (opts.verbose)
       print_summary(stderr, r);
+    if (fm_result_termination(r) == FM_STOP_MAXEVAL)
+      fprintf(stderr, "fmatrix: warning: %s: the minimisation %s after %d "
+              "evaluations; F may not be the minimum (raise "
+              "--max-evaluations)\n", opts.path ? opts.path : "<stdin>",
+              fm_status_string(FM_STOP_MAXEVAL), fm_result_evaluations(r));
     code = CLI_EXIT_OK;
   }
   fm_result_free(r);

@@ -69,6 +69,8 @@
 %                   seed of randomised methods; the linear ones ignore it.
 %
 % ERRORS
+%   The warning fmatrix:notConverged when method nonlinear stops at
+%   'MaxEvaluations' before converging (F is returned). Errors:
 %   fmatrix:tooFewMatches, fmatrix:nonFinite, fmatrix:degenerate (identical,
 %   collinear or coplanar points, too few distinct matches),
 %   fmatrix:invalidOption, fmatrix:invalidInput, fmatrix:sizeMismatch,
@@ -152,6 +154,10 @@ end
 %! C = repmat ([4 0 4], 50, 1);
 %! B = fm_estimate (y1, y2, C, C, 'Method', 'nonlinear', 'Criterion', 'reprojection');
 %! assert (norm (A - B, 'fro') < 1e-9);
+
+%!warning id=fmatrix:notConverged
+%! [y1, y2] = fm_synth ('N', 30, 'Sigma', 1);
+%! fm_estimate (y1, y2, 'Method', 'nonlinear', 'MaxEvaluations', 1);
 
 %!error id=fmatrix:invalidInput fm_estimate (x1, x2, repmat ([1 0 1], 40, 1), repmat ([1 0 1], 40, 1))
 %!error id=fmatrix:sizeMismatch fm_estimate (x1, x2, ones (3), ones (3), 'Method', 'nonlinear')

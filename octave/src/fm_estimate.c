@@ -177,6 +177,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     fm_estimator_free(e);
     fmx_raise(&err);
   }
+  if (fm_result_termination(r) == FM_STOP_MAXEVAL)
+    mexWarnMsgIdAndTxt("fmatrix:notConverged", "the minimisation stopped at "
+                       "the evaluation limit (%d); F may not be the minimum "
+                       "(raise 'MaxEvaluations')", fm_result_evaluations(r));
   fm_result_get_F(r, F);
   plhs[0] = fmx_create_matrix(F, 3, 3);
   if (nlhs > 1)

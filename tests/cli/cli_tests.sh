@@ -110,6 +110,8 @@ nonlinear)
   expect_code 2; expect_err "not positive definite"
   run "$fmatrix" --covariances cov.txt noisy.txt
   expect_code 2; expect_err "nonlinear only"
+  run "$fmatrix" --method nonlinear --max-evaluations 1 noisy.txt
+  expect_code 0; expect_err "warning: noisy.txt: the minimisation stopped: evaluation limit reached"
   run "$fmatrix" --method nonlinear --criterion gold noisy.txt
   expect_code 2; expect_err "takes one of epipolar|sampson|reprojection|iterative-linear" ;;
 stdin)

@@ -210,6 +210,8 @@ double fmi_det3(const double A[9]);
 void fmi_mul3(const double A[9], const double B[9], double C[9]);
 void fmi_transpose3(const double A[9], double At[9]);
 void fmi_mul3v(const double A[9], const double v[3], double out[3]);
+/* The cofactors C_ij of a 3x3 matrix, which are also d det / d A_ij. */
+void fmi_cofactor3(const double A[9], double C[9]);
 /* Inverse of a 3x3 matrix; FM_EDEGENERATE when it is singular. */
 fm_status fmi_inverse3(const double A[9], double Ainv[9]);
 void fmi_skew(const double v[3], double S[9]); /* S x = v cross x */

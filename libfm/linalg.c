@@ -44,23 +44,29 @@ void fmi_mul3v(const double A[9], const double v[3], double out[3])
   memcpy(out, r, sizeof r);
 }
 
+void fmi_cofactor3(const double A[9], double C[9])
+{
+  C[0] = A[4] * A[8] - A[5] * A[7];
+  C[1] = A[5] * A[6] - A[3] * A[8];
+  C[2] = A[3] * A[7] - A[4] * A[6];
+  C[3] = A[2] * A[7] - A[1] * A[8];
+  C[4] = A[0] * A[8] - A[2] * A[6];
+  C[5] = A[1] * A[6] - A[0] * A[7];
+  C[6] = A[1] * A[5] - A[2] * A[4];
+  C[7] = A[2] * A[3] - A[0] * A[5];
+  C[8] = A[0] * A[4] - A[1] * A[3];
+}
+
 fm_status fmi_inverse3(const double A[9], double Ainv[9])
 {
-  double d = fmi_det3(A), adj[9];
-  int i;
+  double d = fmi_det3(A), C[9];
+  int i, j;
   if (d == 0 || !isfinite(d))
     return FM_EDEGENERATE;
-  adj[0] = A[4] * A[8] - A[5] * A[7];
-  adj[1] = A[2] * A[7] - A[1] * A[8];
-  adj[2] = A[1] * A[5] - A[2] * A[4];
-  adj[3] = A[5] * A[6] - A[3] * A[8];
-  adj[4] = A[0] * A[8] - A[2] * A[6];
-  adj[5] = A[2] * A[3] - A[0] * A[5];
-  adj[6] = A[3] * A[7] - A[4] * A[6];
-  adj[7] = A[1] * A[6] - A[0] * A[7];
-  adj[8] = A[0] * A[4] - A[1] * A[3];
-  for (i = 0; i < 9; i++)
-    Ainv[i] = adj[i] / d;
+  fmi_cofactor3(A, C);
+  for (i = 0; i < 3; i++) /* the adjugate is the cofactors transposed */
+    for (j = 0; j < 3; j++)
+      Ainv[3 * i + j] = C[3 * j + i] / d;
   return FM_OK;
 }
 

@@ -58,17 +58,8 @@ static double singular(unsigned n, const double *f, double *grad, void *data)
 {
   (void)n;
   (void)data;
-  if (grad) {
-    grad[0] = f[4] * f[8] - f[5] * f[7];
-    grad[1] = f[5] * f[6] - f[3] * f[8];
-    grad[2] = f[3] * f[7] - f[4] * f[6];
-    grad[3] = f[2] * f[7] - f[1] * f[8];
-    grad[4] = f[0] * f[8] - f[2] * f[6];
-    grad[5] = f[1] * f[6] - f[0] * f[7];
-    grad[6] = f[1] * f[5] - f[2] * f[4];
-    grad[7] = f[2] * f[3] - f[0] * f[5];
-    grad[8] = f[0] * f[4] - f[1] * f[3];
-  }
+  if (grad)
+    fmi_cofactor3(f, grad);
   return fmi_det3(f);
 }
 

@@ -5,6 +5,7 @@ set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
     test_qr test_param test_criteria test_nonlinear)
 add_library(fm_test_support STATIC scenes.c)
 target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
+target_include_directories(fm_test_support PRIVATE ${PROJECT_SOURCE_DIR}/libfm)
 
 foreach(t ${FM_C_TESTS})
   add_executable(${t} ${t}.c)

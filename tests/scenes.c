@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "scenes.h"
+#include "internal.h"
 
 /* Fills s with n matches (n <= 2000) of the given kind; returns 0 on
  * failure. */
@@ -68,4 +69,15 @@ fm_status estimate_with(const char *method, const char *norm,
   s = fm_estimate(e, n, x1, x2, r);
   fm_estimator_free(e);
   return s;
+}
+
+double truth_error(const double F[9], const scene *clean)
+{
+  double sum = 0;
+  size_t i;
+  for (i = 0; i < clean->n; i++) {
+    double d = fmi_symmetric(F, &clean->x1[2 * i], &clean->x2[2 * i]);
+    sum += d * d;
+  }
+  return sqrt(sum / (double)clean->n);
 }

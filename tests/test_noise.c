@@ -4,19 +4,6 @@
 #include "scenes.h"
 #include "internal.h"
 
-/* RMS distance, under F, of the noise-free matches of a scene: the error of
- * an estimate measured in pixels. */
-static double truth_error(const double F[9], const scene *clean)
-{
-  double sum = 0;
-  size_t i;
-  for (i = 0; i < clean->n; i++) {
-    double d = fmi_symmetric(F, &clean->x1[2 * i], &clean->x2[2 * i]);
-    sum += d * d;
-  }
-  return sqrt(sum / (double)clean->n);
-}
-
 /* Mean error over trials of a method and normalisation. */
 static double mean_error(const char *method, const char *norm,
                          scene_kind kind, size_t n, double sigma, int trials)

@@ -149,18 +149,6 @@ static void map_switching(void)
   CHECK(F_distance(Fa, Fb) < 1e-6);
 }
 
-/* RMS symmetric distance of the noise-free matches under F. */
-static double truth_error(const double F[9], const scene *clean)
-{
-  double sum = 0;
-  size_t i;
-  for (i = 0; i < clean->n; i++) {
-    double d = fmi_symmetric(F, &clean->x1[2 * i], &clean->x2[2 * i]);
-    sum += d * d;
-  }
-  return sqrt(sum / (double)clean->n);
-}
-
 /* Sideways motion: both epipoles at infinity, every criterion converges,
  * to an estimate at least as good as the linear start. */
 static void epipoles_at_infinity(void)

@@ -53,7 +53,7 @@ static int parse_args(int argc, char **argv, fm_synth *s, run_options *opts)
     if ((got = cli_standard_flag(prog, arg, usage)) >= 0)
       return got;
     if ((strcmp(arg, "--F") == 0 || strcmp(arg, "--mask") == 0) &&
-               i + 1 < argc) {
+        i + 1 < argc) {
       *(arg[2] == 'F' ? &opts->F_path : &opts->mask_path) = argv[++i];
     } else if (strcmp(arg, "--F") == 0 || strcmp(arg, "--mask") == 0) {
       cli_error(prog, "option %s needs a file name", arg);

@@ -97,12 +97,12 @@ static double transfer_error2(const fmi_matches *m, const double H[9],
 }
 
 /* The marginal score of H over the matches pool[0..count-1] (all when
- * pool is NULL), or HUGE_VAL as soon as it exceeds bound; *outside counts
- * the matches beyond threshold. */
+ * pool is NULL), or HUGE_VAL as soon as it exceeds bound or more than
+ * most_outside matches lie beyond threshold; *outside counts those. */
 static double homography_score(const fmi_matches *m, const double H[9],
                                const size_t *pool, size_t count,
                                double threshold, double bound,
-                               size_t *outside)
+                               size_t most_outside, size_t *outside)
 {
   double sum = 0;
   size_t k;
@@ -111,7 +111,7 @@ static double homography_score(const fmi_matches *m, const double H[9],
     double e2 = transfer_error2(m, H, pool ? pool[k] : k);
     *outside += !(e2 < threshold * threshold);
     sum += fmi_marginal_loss(e2, threshold);
-    if (sum > bound)
+    if (sum > bound || *outside > most_outside)
       return HUGE_VAL;
   }
   return sum;
@@ -132,10 +132,12 @@ static void draw_indices(fmi_rng *rng, size_t n, const size_t *from,
 }
 
 /* The dominant homography by sampling 4 matches, then refitted to its
- * inliers; *held gets its inlier count. Returns 0 when none was found. */
+ * inliers; *held gets its inlier count. Returns 0 when none holding at
+ * least `least` matches was found (a sample stops being scored as soon as
+ * it cannot reach that many). */
 static int dominant_homography(const fmi_matches *m, double threshold,
-                               uint64_t seed, size_t *pool, double H[9],
-                               size_t *held)
+                               uint64_t seed, size_t least, size_t *pool,
+                               double H[9], size_t *held)
 {
   double best = HUGE_VAL, G[9];
   size_t k, outside, count, i;
@@ -148,7 +150,8 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     draw_indices(&rng, m->n, NULL, idx, 4);
     if (!fit_homography(m, idx, 4, G))
       continue;
-    score = homography_score(m, G, NULL, m->n, threshold, best, &outside);
+    score = homography_score(m, G, NULL, m->n, threshold, best,
+                             m->n - least, &outside);
     if (score < best) {
       best = score;
       memcpy(H, G, sizeof G);
@@ -161,7 +164,8 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     if (transfer_error2(m, H, i) < threshold * threshold)
       pool[count++] = i;
   if (count >= 4 && fit_homography(m, pool, count, G) &&
-      homography_score(m, G, NULL, m->n, threshold, best, &outside) < best) {
+      homography_score(m, G, NULL, m->n, threshold, best, m->n,
+                       &outside) < best) {
     memcpy(H, G, sizeof G);
     count = m->n - outside;
   }
@@ -203,7 +207,8 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
   fmi_score_config full = *score;
   int found = 0;
   full.sprt_A = 0;
-  if (!dominant_homography(m, transfer, seed, pool, H, &held) ||
+  if (least > m->n ||
+      !dominant_homography(m, transfer, seed, least, pool, H, &held) ||
       held < least)
     return 0;
   for (i = 0; i < m->n; i++)
@@ -260,7 +265,7 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
     draw_indices(&rng, count, pool, idx, 4);
     if (!fit_homography(m, idx, 4, G))
       continue;
-    score = homography_score(m, G, pool, count, band, best, &over);
+    score = homography_score(m, G, pool, count, band, best, count, &over);
     if (score < best) {
       best = score;
       memcpy(H, G, 9 * sizeof *H);

@@ -14,16 +14,17 @@
 #define FMI_FINAL_ROUNDS 20
 #define FMI_REFINED_ROUNDS 3
 /* The band of inliers of noise sigma (a half-normal holds 99.7 % of its
- * values within 3 sigma), and how much wider than the threshold it must
- * be for a second search. */
+ * values within 3 sigma). */
 #define FMI_NOISE_SIGMAS 5.0
-#define FMI_WIDER_SEARCH 1.5
 /* Residuals at the rounding of the coordinates, relative to their scale:
  * the noise of noise-free matches. */
 #define FMI_ROUNDING_NOISE 1e-8
-/* Most searches of method ransac, each at the band the last one's noise
- * needs. */
+/* The searches of method ransac: at the threshold, then at bands
+ * FMI_BAND_GROWTH times wider, at most FMI_SEARCHES in all, while the band
+ * is within FMI_BAND_REACH times what the best fit's noise needs. */
 #define FMI_SEARCHES 4
+#define FMI_BAND_GROWTH 2.0
+#define FMI_BAND_REACH 4.0
 
 fm_status fmi_matches_init(fmi_matches *m, const fm_result *r)
 {
@@ -504,17 +505,13 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
 
 /* Rounds of "inliers and noise level from the mixture, least-squares F of
  * the inliers" (cheap: the 8-point step of Sect. 3.7.2) from start until
- * the inliers settle; then rounds of option `refine`'s minimisation over
- * the inliers and the mixture again, until they settle once more (at most
- * FMI_REFINED_ROUNDS: the minimiser moves F little by then). F and *sigma
- * get the result. */
-static fm_status ransac_inliers(fm_estimator *self, fm_result *r,
-                                const fmi_matches *m,
-                                const fmi_hypothesis *start, double sigma0,
-                                double *scratch, double F[9], double *sigma,
-                                double *loglik)
+ * the inliers settle. F, *sigma, the mask r->inliers and *loglik get the
+ * result. */
+static fm_status linear_fit(fm_estimator *self, fm_result *r,
+                            const fmi_matches *m, const fmi_hypothesis *start,
+                            double sigma0, double *scratch, double F[9],
+                            double *sigma, double *loglik)
 {
-  int refine = (int)self->options[FMI_EST_REFINE].integer;
   size_t count = start->support, previous = 0;
   int round;
   fm_status status = FM_OK;
@@ -529,6 +526,20 @@ static fm_status ransac_inliers(fm_estimator *self, fm_result *r,
     status = refine_inliers(self, r, m, r->inliers, count, FMI_REFINE_NONE,
                             F);
   }
+  return status;
+}
+
+/* Rounds of option `refine`'s minimisation over the inliers (mask
+ * r->inliers) and the mixture again, until they settle (at most
+ * FMI_REFINED_ROUNDS: the minimiser moves F little by then); F, *sigma and
+ * the mask updated. */
+static fm_status refined_fit(fm_estimator *self, fm_result *r,
+                             const fmi_matches *m, double *scratch,
+                             double F[9], double *sigma, double *loglik)
+{
+  int refine = (int)self->options[FMI_EST_REFINE].integer, round;
+  size_t count = fm_result_inlier_count(r), previous;
+  fm_status status = FM_OK;
   for (round = 0; round < FMI_REFINED_ROUNDS && status == FM_OK &&
                   refine != FMI_REFINE_NONE; round++) {
     previous = count;
@@ -543,7 +554,7 @@ static fm_status ransac_inliers(fm_estimator *self, fm_result *r,
   return status;
 }
 
-/* What a search and its inliers gave. */
+/* What a search and the linear fit of its inliers gave. */
 typedef struct ransac_fit {
   double F[9], sigma, loglik;
   fmi_refine_report refine;
@@ -551,24 +562,27 @@ typedef struct ransac_fit {
 } ransac_fit;
 
 /* The inliers of start (the mixture's EM started at half the threshold),
- * their noise into *sigma; kept in *best (mask in best_mask) when they fit
- * better than best's and determine F (a dominant plane's own inliers, say,
- * do not: then another fit may). */
+ * their noise into *sigma; kept in *best (mask in best_mask) when their
+ * log-likelihood exceeds best's by more than margin and they determine F
+ * (a dominant plane's own inliers, say, do not: then another fit may). */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
                                  const fmi_hypothesis *start, double tau,
-                                 int stop, double *scratch, ransac_fit *best,
-                                 unsigned char *best_mask, double *sigma)
+                                 double margin, int stop, double *scratch,
+                                 ransac_fit *best, unsigned char *best_mask,
+                                 double *sigma)
 {
   ransac_fit fit;
-  fm_status status = ransac_inliers(self, r, m, start, tau / 2, scratch,
-                                    fit.F, &fit.sigma, &fit.loglik);
+  fm_status status = linear_fit(self, r, m, start, tau / 2, scratch, fit.F,
+                                &fit.sigma, &fit.loglik);
+  if (status == FM_OK)
+    status = refined_fit(self, r, m, scratch, fit.F, &fit.sigma, &fit.loglik);
   if (status != FM_OK)
     return status;
-  *sigma = fit.sigma;
   fit.refine = r->refine;
+  *sigma = fit.sigma;
   fit.stop = stop;
-  if (!(fit.loglik > best->loglik))
+  if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
   status = check_determined(self, m, r->inliers, fit.sigma);
   if (status != FM_OK)
@@ -585,10 +599,12 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
  * the band of the noise the winner's fit shows, at least tau: off the
  * plane the matches may be noisier than on it. *sigma gets the noise of
  * the winner's fit (0 when it failed). A fit that fails (too few inliers,
- * F not determined) leaves the others; the status is then the winner's. */
+ * F not determined) leaves the others; the status is then the winner's.
+ * A fit replaces *best only when likelier by more than margin. */
 static fm_status search_and_fit(fm_estimator *self, fm_result *r,
                                 const fmi_matches *m, double tau,
-                                long long budget, double *scratch,
+                                double margin, long long budget,
+                                double *scratch,
                                 ransac_fit *best, unsigned char *best_mask,
                                 double *sigma)
 {
@@ -600,25 +616,59 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   winner = ransac_search(self, r, m, tau, budget, scratch, &rep);
   if (winner != FM_OK)
     return winner;
-  winner = keep_better_fit(self, r, m, &rep.best, tau, rep.stop, scratch,
-                           best, best_mask, sigma);
+  winner = keep_better_fit(self, r, m, &rep.best, tau, margin, rep.stop,
+                           scratch, best, best_mask, sigma);
   if (winner == FM_ENOMEM)
     return winner;
   other = plane_parallax(self, m, fmax(tau, FMI_NOISE_SIGMAS * *sigma),
                          rep.best.support / 2, rep.drawn, scratch, &plane);
   if (other == FM_OK && plane.score < HUGE_VAL)
-    other = keep_better_fit(self, r, m, &plane, tau, rep.stop, scratch, best,
-                            best_mask, &other_sigma);
+    other = keep_better_fit(self, r, m, &plane, tau, margin, rep.stop,
+                            scratch, best, best_mask, &other_sigma);
   return other == FM_ENOMEM ? other : winner;
 }
 
-/* Method ransac. The threshold only guides the search: the final inliers
- * and noise level sigma come from the mixture fit. When FMI_NOISE_SIGMAS
- * sigma differs from the threshold by more than a factor FMI_WIDER_SEARCH
- * (a threshold far below the noise cuts true inliers from the score, one
- * far above lets outliers in), the search runs again at FMI_NOISE_SIGMAS
- * sigma, up to FMI_SEARCHES times within max-iterations in all; of the
- * fits that determine F, the one of largest mixture likelihood is kept. */
+/* The band of the next search after one at tau: FMI_BAND_GROWTH times
+ * wider, at most cap; 0 when there is none (the last was at cap, or the
+ * best fit so far, of noise sigma, needs a band FMI_BAND_REACH times
+ * narrower: a wider one could only let outliers in). */
+static double next_band(double tau, double cap, const ransac_fit *best)
+{
+  double band = fmin(tau * FMI_BAND_GROWTH, cap);
+  if (!(tau < cap))
+    return 0;
+  if (best->loglik > -HUGE_VAL &&
+      band > FMI_BAND_REACH * FMI_NOISE_SIGMAS * best->sigma)
+    return 0;
+  return band;
+}
+
+/* The best fit (its mask in best_mask) into r. */
+static void install_fit(fm_estimator *self, fm_result *r,
+                        const fmi_matches *m, const ransac_fit *best,
+                        const unsigned char *best_mask)
+{
+  memcpy(r->F[0], best->F, sizeof best->F);
+  memcpy(r->inliers, best_mask, m->n);
+  r->sigma = best->sigma;
+  r->refine = best->refine;
+  self->message[0] = '\0';
+  set_stop_reason(r, best->stop);
+  if (best->stop == FMI_STOP_MAX_ITERATIONS)
+    fmi_message_set(r->warning, "max-iterations stopped the sampling before "
+                    "it reached the confidence for %zu inliers of %zu: F "
+                    "may be wrong", fm_result_inlier_count(r), m->n);
+}
+
+/* Method ransac. The threshold only guides the search: the inliers and
+ * their noise level sigma come from the mixture fit, and the fits of
+ * different searches compare by the mixture's likelihood, which has no
+ * threshold. A threshold below the noise of some true inliers cuts them
+ * from the score, and a subset that fits more tightly can then win the
+ * search (a dominant plane and a few matches off it, say); so the search
+ * runs again at bands FMI_BAND_GROWTH times wider (next_band), up to
+ * FMI_SEARCHES searches within max-iterations in all. Of the fits that
+ * determine F, the likeliest is kept (a wider band's by a margin). */
 static fm_status ransac(fm_estimator *self, fm_result *r,
                         const fmi_matches *m, double *scratch)
 {
@@ -635,45 +685,26 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   fm_status status = best_mask ? FM_OK : FM_ENOMEM, first = FM_OK;
   int k;
   best.loglik = -HUGE_VAL;
-  for (k = 0; k < FMI_SEARCHES && status != FM_ENOMEM && budget > 0; k++) {
+  for (k = 0; k < FMI_SEARCHES && status != FM_ENOMEM && budget > 0 &&
+              tau > 0; k++) {
     double sigma;
-    status = search_and_fit(self, r, m, tau, budget, scratch, &best,
+    /* The band of a later search is one more parameter the data chose:
+     * its fit must beat the earlier ones by the BIC charge for it. */
+    double margin = k > 0 ? 0.5 * log((double)m->n) : 0;
+    status = search_and_fit(self, r, m, tau, margin, budget, scratch, &best,
                             best_mask, &sigma);
     drawn += r->samples;
     degenerate += r->degenerate_samples;
     budget -= r->samples;
     if (k == 0)
       first = status;
-    if (status != FM_OK && best.loglik == -HUGE_VAL) {
-      /* The winner's inliers were too few, or a plane's only: their noise
-       * says nothing of the other matches'. A wider band may reach them. */
-      if (tau >= cap)
-        break;
-      tau = fmin(tau * FMI_WIDER_SEARCH * FMI_WIDER_SEARCH, cap);
-      continue;
-    }
-    if (!(sigma > 0) ||
-        !(FMI_NOISE_SIGMAS * sigma > FMI_WIDER_SEARCH * tau ||
-          FMI_WIDER_SEARCH * FMI_NOISE_SIGMAS * sigma < tau))
-      break;
-    tau = fmin(FMI_NOISE_SIGMAS * sigma, cap);
+    tau = next_band(tau, cap, &best);
   }
-  if (best.loglik > -HUGE_VAL) {
+  if (status != FM_ENOMEM && best.loglik > -HUGE_VAL) {
+    install_fit(self, r, m, &best, best_mask);
     status = FM_OK;
-    self->message[0] = '\0';
-    memcpy(r->F[0], best.F, sizeof best.F);
-    memcpy(r->inliers, best_mask, m->n);
-    r->sigma = best.sigma;
-    r->refine = best.refine;
-    set_stop_reason(r, best.stop);
-    if (best.stop == FMI_STOP_MAX_ITERATIONS)
-      fmi_message_set(r->warning, "max-iterations stopped the sampling "
-                      "before it reached the confidence for %zu inliers of "
-                      "%zu: F may be wrong", fm_result_inlier_count(r),
-                      m->n);
-  } else if (status == FM_OK) {
+  } else if (status == FM_OK)
     status = first != FM_OK ? first : FM_EDEGENERATE;
-  }
   if (status == FM_ENOMEM)
     fmi_message_set(self->message, "out of memory");
   r->samples = drawn;

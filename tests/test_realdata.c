@@ -1,6 +1,9 @@
 /* Real image pairs (kusvod2): the normalised 8-point fitted to each pair's
- * hand-verified correspondences explains them to about a pixel. Skips (exit
- * code 77) when the data folder is absent. Usage: test_realdata DIR */
+ * hand-verified correspondences explains them to about a pixel, and the
+ * default method finds the F of box, a pair dominated by a plane, from its
+ * tentative matches at every threshold. Skips (exit code 77) when the data
+ * folder is absent. Usage: test_realdata DIR */
+#include <stdlib.h>
 #include <string.h>
 
 #include "test.h"
@@ -8,17 +11,19 @@
 
 #define SKIP_CODE 77
 #define MAX_POINTS 64
+#define MAX_MATCHES 512
 
 /* Reads up to MAX_POINTS "x1 y1 x2 y2" lines; returns the count, -1 when
  * the file cannot be opened. */
-static int read_points(const char *path, double *x1, double *x2)
+static int read_points_max(const char *path, double *x1, double *x2,
+                           int most)
 {
   FILE *f = fopen(path, "r");
   char line[512];
   int n = 0;
   if (!f)
     return -1;
-  while (fgets(line, sizeof line, f) && n < MAX_POINTS) {
+  while (fgets(line, sizeof line, f) && n < most) {
     double v[4];
     if (line[0] == '#' ||
         sscanf(line, "%lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3]) != 4)
@@ -31,6 +36,57 @@ static int read_points(const char *path, double *x1, double *x2)
   }
   fclose(f);
   return n;
+}
+
+static int read_points(const char *path, double *x1, double *x2)
+{
+  return read_points_max(path, x1, x2, MAX_POINTS);
+}
+
+/* box: most matches lie on the box's faces, the rest on the background
+ * with noise several times theirs. At thresholds below that noise a
+ * plain search keeps the faces and a few background matches, an F about
+ * 65 px off the verified points; the default method must not. */
+static void box_at_every_threshold(const char *dir)
+{
+  static const double thresholds[] = {0.5, 1, 2, 3};
+  char path[1024];
+  double *x1 = malloc(4 * MAX_MATCHES * sizeof *x1), *x2 = x1 + MAX_MATCHES;
+  double *g1 = x1 + 2 * MAX_MATCHES, *g2 = g1 + 2 * MAX_POINTS, F[9];
+  double *d = malloc(MAX_POINTS * sizeof *d);
+  int n, ng, k, seed, i;
+  CHECK(x1 != NULL && d != NULL && 4 * MAX_POINTS <= 2 * MAX_MATCHES);
+  if (!x1 || !d) {
+    free(x1);
+    free(d);
+    return;
+  }
+  snprintf(path, sizeof path, "%s/box.matches", dir);
+  n = read_points_max(path, x1, x2, MAX_MATCHES / 2);
+  snprintf(path, sizeof path, "%s/box.gt", dir);
+  ng = read_points(path, g1, g2);
+  CHECK(n > 200 && ng >= 9);
+  for (k = 0; k < 4 && n > 200 && ng >= 9; k++)
+    for (seed = 0; seed < 3; seed++) {
+      fm_estimator *e = fm_estimator_new();
+      fm_result *r = NULL;
+      double mean = 0;
+      fm_estimator_set_double(e, "threshold", thresholds[k]);
+      fm_estimator_set_int(e, "seed", seed);
+      CHECK_STATUS(fm_estimate(e, (size_t)n, x1, x2, &r), FM_OK);
+      fm_result_get_F(r, F);
+      CHECK_STATUS(fm_distances(F, FM_DISTANCE_SYMMETRIC, (size_t)ng, g1, g2,
+                                d), FM_OK);
+      for (i = 0; i < ng; i++)
+        mean += d[i] / ng;
+      printf("box, threshold %g px, seed %d: mean symmetric distance of the "
+             "verified points %.2f px\n", thresholds[k], seed, mean);
+      CHECK(mean < 5.0);
+      fm_result_free(r);
+      fm_estimator_free(e);
+    }
+  free(x1);
+  free(d);
 }
 
 int main(int argc, char **argv)
@@ -74,6 +130,7 @@ int main(int argc, char **argv)
   }
   fclose(index);
   CHECK(pairs == 16);
+  box_at_every_threshold(argv[1]);
   if (pairs) {
     printf("average over %d pairs: %.3f px\n", pairs, total / pairs);
     CHECK(total / pairs < 1.2);

@@ -319,41 +319,51 @@ static void project(const double P[12], const double X[3], double x[2])
   x[1] = h[1] / h[2];
 }
 
-static void test_dominant_plane(void)
+/* Matches of N points, 80 % on the plane Z = 6 + 0.2 X with noise
+ * plane_sigma px, the rest off it with noise off_sigma px, and every fifth
+ * plane point (index 5k + 1) an outlier; clean keeps the noise-free
+ * matches. */
+static void plane_scene(long long seed, double plane_sigma, double off_sigma)
 {
   enum { N = 300 };
+  fmi_rng rng;
+  size_t i;
+  make_scene(&clean, SCENE_GENERAL, N, 0, 0, seed);
+  noisy = clean;
+  fmi_rng_init(&rng, (uint64_t)seed, 99);
+  for (i = 0; i < N; i++) {
+    double X[3], depth = i % 5 ? 0 : 4 + 4 * fmi_rng_uniform(&rng);
+    double sigma = depth > 0 ? off_sigma : plane_sigma;
+    int k;
+    X[0] = 4 * fmi_rng_uniform(&rng) - 2;
+    X[1] = 3 * fmi_rng_uniform(&rng) - 1.5;
+    X[2] = depth > 0 ? depth : 6 + 0.2 * X[0];
+    if (depth > 0) {
+      X[0] *= depth / 6;
+      X[1] *= depth / 6;
+    }
+    project(clean.P1, X, &clean.x1[2 * i]);
+    project(clean.P2, X, &clean.x2[2 * i]);
+    for (k = 0; k < 2; k++) {
+      noisy.x1[2 * i + k] = clean.x1[2 * i + k] +
+                            sigma * fmi_rng_gaussian(&rng);
+      noisy.x2[2 * i + k] = clean.x2[2 * i + k] +
+                            sigma * fmi_rng_gaussian(&rng);
+    }
+    if (i % 5 == 1) {
+      noisy.x2[2 * i] = 640 * fmi_rng_uniform(&rng);
+      noisy.x2[2 * i + 1] = 480 * fmi_rng_uniform(&rng);
+    }
+  }
+}
+
+static void test_dominant_plane(void)
+{
   long long seed;
   for (seed = 1; seed <= 5; seed++) {
     fm_result *r = NULL;
-    fmi_rng rng;
     double F[9];
-    size_t i;
-    make_scene(&clean, SCENE_GENERAL, N, 0, 0, seed);
-    noisy = clean;
-    fmi_rng_init(&rng, (uint64_t)seed, 99);
-    /* 80 % of the points on the plane Z = 6 + 0.2 X, the rest off it
-     * (clean keeps the noise-free matches, noisy gets 0.5 px of noise and
-     * 20 % outliers among the plane's points). */
-    for (i = 0; i < N; i++) {
-      double X[3], depth = i % 5 ? 0 : 4 + 4 * fmi_rng_uniform(&rng);
-      X[0] = 4 * fmi_rng_uniform(&rng) - 2;
-      X[1] = 3 * fmi_rng_uniform(&rng) - 1.5;
-      X[2] = depth > 0 ? depth : 6 + 0.2 * X[0];
-      if (depth > 0) {
-        X[0] *= depth / 6;
-        X[1] *= depth / 6;
-      }
-      project(clean.P1, X, &clean.x1[2 * i]);
-      project(clean.P2, X, &clean.x2[2 * i]);
-      noisy.x1[2 * i] = clean.x1[2 * i] + 0.5 * fmi_rng_gaussian(&rng);
-      noisy.x1[2 * i + 1] = clean.x1[2 * i + 1] + 0.5 * fmi_rng_gaussian(&rng);
-      noisy.x2[2 * i] = clean.x2[2 * i] + 0.5 * fmi_rng_gaussian(&rng);
-      noisy.x2[2 * i + 1] = clean.x2[2 * i + 1] + 0.5 * fmi_rng_gaussian(&rng);
-      if (i % 5 == 1) {
-        noisy.x2[2 * i] = 640 * fmi_rng_uniform(&rng);
-        noisy.x2[2 * i + 1] = 480 * fmi_rng_uniform(&rng);
-      }
-    }
+    plane_scene(seed, 0.5, 0.5);
     CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
     fm_result_get_F(r, F);
     if (!(truth_error(F, &clean) < 1.5))
@@ -361,6 +371,31 @@ static void test_dominant_plane(void)
               truth_error(F, &clean));
     CHECK(truth_error(F, &clean) < 1.5);
     fm_result_free(r);
+  }
+}
+
+/* The plane's matches fit far better than those off it (0.15 px against
+ * 0.7 px, as with a textured plane before a background): at a threshold
+ * of 0.5 px many off-plane matches fall out of the score, yet F must come
+ * out right (the real pair box of test_realdata is the harder case). */
+static void test_threshold_below_parallax_noise(void)
+{
+  long long seed;
+  for (seed = 1; seed <= 5; seed++) {
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = NULL;
+    double F[9];
+    plane_scene(seed, 0.15, 0.7);
+    fm_estimator_set_int(e, "seed", 7);
+    fm_estimator_set_double(e, "threshold", 0.5);
+    CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r), FM_OK);
+    fm_result_get_F(r, F);
+    if (!(truth_error(F, &clean) < 1.5))
+      fprintf(stderr, "plane below the threshold, seed %lld: error %g px\n",
+              seed, truth_error(F, &clean));
+    CHECK(truth_error(F, &clean) < 1.5);
+    fm_result_free(r);
+    fm_estimator_free(e);
   }
 }
 
@@ -503,6 +538,7 @@ int main(void)
   test_outputs();
   test_breakdown_warning();
   test_dominant_plane();
+  test_threshold_below_parallax_noise();
   test_undetermined();
   test_threshold_insensitive();
   test_sorted();

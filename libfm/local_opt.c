@@ -125,19 +125,23 @@ void fmi_local_optimisation(void *context, fmi_hypothesis *best)
   const fmi_matches *m = c->m;
   fmi_hypothesis h = *best;
   double tau2 = c->score->threshold * c->score->threshold, F[9];
-  int inner, it;
+  size_t pool = 0;
+  int inner, it, changed = 1;
   for (inner = 0; inner < FMI_LO_INNER; inner++) {
-    size_t i, pool = 0;
-    for (i = 0; i < m->n; i++)
-      if (fmi_match_residual(c->score->residual, m, h.F, i) < tau2)
-        c->pool[pool++] = i;
+    size_t i;
+    if (changed) { /* the inliers of the current h */
+      for (i = 0, pool = 0; i < m->n; i++)
+        if (fmi_match_residual(c->score->residual, m, h.F, i) < tau2)
+          c->pool[pool++] = i;
+      changed = 0;
+    }
     if (pool < 2 * FMI_LO_SAMPLE)
       break; /* too few inliers for a subsample of them */
     if (!inner_fit(c, h.F, pool, FMI_LO_STREAM +
                    (uint64_t)best->sample * FMI_LO_INNER + (uint64_t)inner,
                    F))
       continue;
-    try_model(c, F, &h);
+    changed = try_model(c, F, &h);
   }
   for (it = 0; it < FMI_LO_IRLS && reweighted_fit(c, h.F, F); it++)
     if (!try_model(c, F, &h))

@@ -575,6 +575,12 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   ransac_fit fit;
   fm_status status = linear_fit(self, r, m, start, tau / 2, scratch, fit.F,
                                 &fit.sigma, &fit.loglik);
+  /* The same inliers as the best fit's: their refinement is that fit. */
+  if (status == FM_OK && best->loglik > -HUGE_VAL &&
+      memcmp(r->inliers, best_mask, m->n) == 0) {
+    *sigma = best->sigma;
+    return FM_OK;
+  }
   if (status == FM_OK)
     status = refined_fit(self, r, m, scratch, fit.F, &fit.sigma, &fit.loglik);
   if (status != FM_OK)

@@ -267,9 +267,11 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
  * matches off H to fix e2 (DEGENSAC's plane-and-parallax). Deviations
  * within FMI_NOISE_SIGMAS sigma count as noise: the transfer error of a
  * match on H has two coordinates, each with the noise of both images, so
- * its band is wider by 2. */
+ * its band is wider by 2. *on_plane (when not NULL) gets the number of
+ * inliers on the dominant homography. */
 static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
-                                  const unsigned char *mask, double sigma)
+                                  const unsigned char *mask, double sigma,
+                                  size_t *on_plane)
 {
   fmi_point_stats st;
   double minor, *in = malloc(2 * m->n * sizeof *in);
@@ -309,6 +311,8 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
       pool[count++] = i;
   parallax = fmi_parallax_count(m, pool, count, 2 * FMI_NOISE_SIGMAS * sigma,
                                 seed, H);
+  if (on_plane)
+    *on_plane = count - parallax;
   /* Parallax that false matches also reach, aligned with some F of the
    * plane's family, is no evidence of depth: the inliers off the plane must
    * outnumber what the outliers gather by chance. */
@@ -390,7 +394,7 @@ static fm_status lmeds(fm_estimator *self, fm_result *r, const fmi_matches *m,
   /* Eq. (29)'s sigma, from a high quantile of the inliers when there are
    * outliers, overstates their noise; the mixture's is the inliers' own
    * (on the Sampson distance). */
-  return check_determined(self, m, r->inliers, noise);
+  return check_determined(self, m, r->inliers, noise, NULL);
 }
 
 /* The marginal score of method ransac at threshold tau, and a local
@@ -558,6 +562,7 @@ static fm_status refined_fit(fm_estimator *self, fm_result *r,
 typedef struct ransac_fit {
   double F[9], sigma, loglik;
   fmi_refine_report refine;
+  size_t inliers, on_plane; /* and how many of them the dominant plane holds */
   int stop;
 } ransac_fit;
 
@@ -590,7 +595,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   fit.stop = stop;
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
-  status = check_determined(self, m, r->inliers, fit.sigma);
+  status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
+  fit.inliers = fm_result_inlier_count(r);
   if (status != FM_OK)
     return status;
   *best = fit;
@@ -635,16 +641,23 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
 }
 
 /* The band of the next search after one at tau: FMI_BAND_GROWTH times
- * wider, at most cap; 0 when there is none (the last was at cap, or the
- * best fit so far, of noise sigma, needs a band FMI_BAND_REACH times
- * narrower: a wider one could only let outliers in). */
+ * wider, at most cap; 0 when there is none. Once a fit determines F, a
+ * wider band can only help when tau was below the band its noise needs
+ * (FMI_NOISE_SIGMAS sigma: the search lost true inliers), or when a
+ * dominant plane holds half of its inliers or more (then the fit may be
+ * the plane's with a few matches off it, tighter than the scene's F);
+ * and a band FMI_BAND_REACH times wider than the fit's noise needs could
+ * only let outliers in. */
 static double next_band(double tau, double cap, const ransac_fit *best)
 {
-  double band = fmin(tau * FMI_BAND_GROWTH, cap);
+  double band = fmin(tau * FMI_BAND_GROWTH, cap), needed;
   if (!(tau < cap))
     return 0;
-  if (best->loglik > -HUGE_VAL &&
-      band > FMI_BAND_REACH * FMI_NOISE_SIGMAS * best->sigma)
+  if (!(best->loglik > -HUGE_VAL))
+    return band;
+  needed = FMI_NOISE_SIGMAS * best->sigma;
+  if (band > FMI_BAND_REACH * needed ||
+      (tau >= needed && 2 * best->on_plane < best->inliers))
     return 0;
   return band;
 }

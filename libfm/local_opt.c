@@ -93,13 +93,15 @@ static int inner_fit(const fmi_lo_context *c, const double F[9], size_t pool,
   return solve_reduced(R, out);
 }
 
+/* The score of F over every match, or HUGE_VAL as soon as it exceeds
+ * bound. */
 static double full_score(const fmi_lo_context *c, const double F[9],
-                         size_t *support)
+                         double bound, size_t *support)
 {
   fmi_score_config full = *c->score;
   fmi_score_tally tally = {0, 0, 0};
   full.sprt_A = 0;
-  return fmi_score(&full, c->m, F, HUGE_VAL, c->scratch, support, &tally);
+  return fmi_score(&full, c->m, F, bound, c->scratch, support, &tally);
 }
 
 /* Replaces *h by F when F scores better. */
@@ -110,7 +112,7 @@ static int try_model(const fmi_lo_context *c, const double F[9],
   double score;
   if (fmi_rank_below_two(F))
     return 0;
-  score = full_score(c, F, &support);
+  score = full_score(c, F, h->score, &support);
   if (!(score < h->score))
     return 0;
   memcpy(h->F, F, 9 * sizeof *F);

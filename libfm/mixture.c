@@ -20,11 +20,12 @@ typedef struct mixture {
   double cap; /* the largest plausible noise */
 } mixture;
 
-/* log of the inlier density (times gamma) of distance r. */
-static double log_inlier(const mixture *x, double r)
+/* log of the inlier density (times gamma) of distance r; base is
+ * log(gamma sqrt(2 / pi) / sigma). */
+static double log_inlier(const mixture *x, double base, double r)
 {
   double z = r / x->sigma;
-  return log(x->gamma * 0.7978845608028654 / x->sigma) - 0.5 * z * z;
+  return base - 0.5 * z * z;
 }
 
 static int em_step(mixture *x, const double *r, size_t n)
@@ -60,7 +61,7 @@ double fmi_mixture_inliers(const fmi_matches *m, const double *r,
                            double sigma0, double gamma0, unsigned char *mask,
                            size_t *count, double *loglik)
 {
-  double scale = fmi_matches_scale(m), rmax = 0;
+  double scale = fmi_matches_scale(m), rmax = 0, base, out;
   mixture x;
   size_t i;
   int it;
@@ -89,8 +90,10 @@ double fmi_mixture_inliers(const fmi_matches *m, const double *r,
     ;
   *count = 0;
   x.loglik = 0;
+  base = log(x.gamma * 0.7978845608028654 / x.sigma);
+  out = log((1 - x.gamma) / x.range);
   for (i = 0; i < m->n; i++) {
-    double in = log_inlier(&x, r[i]), out = log((1 - x.gamma) / x.range);
+    double in = log_inlier(&x, base, r[i]);
     if (mask)
       mask[i] = in >= out;
     *count += in >= out;

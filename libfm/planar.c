@@ -16,6 +16,10 @@
  * log(1 - 0.5^4) = 72 draws. Then the parallax pairs, scored with early
  * exits. Streams apart from those of the 7-point sampling. */
 #define FMI_PLANE_SAMPLES 72
+/* The 4-point samples are scored on every k-th match, about this many in
+ * all: a share near one half is then known to within 1.6 % (binomial
+ * standard error), and the best homography is counted on every match. */
+#define FMI_PLANE_SUBSET 1000
 #define FMI_PARALLAX_SAMPLES 500
 #define FMI_PLANE_STREAM UINT64_C(0x504c000000000000)
 #define FMI_PARALLAX_STREAM UINT64_C(0x5041000000000000)
@@ -96,18 +100,19 @@ static double transfer_error2(const fmi_matches *m, const double H[9],
   return (dx * dx + dy * dy) / (m->s2 * m->s2);
 }
 
-/* The marginal score of H over the matches pool[0..count-1] (all when
- * pool is NULL), or HUGE_VAL as soon as it exceeds bound or more than
- * most_outside matches lie beyond threshold; *outside counts those. */
+/* The marginal score of H over every stride-th of the matches
+ * pool[0..count-1] (all when pool is NULL), or HUGE_VAL as soon as it
+ * exceeds bound or more than most_outside of them lie beyond threshold;
+ * *outside counts those. */
 static double homography_score(const fmi_matches *m, const double H[9],
                                const size_t *pool, size_t count,
-                               double threshold, double bound,
+                               size_t stride, double threshold, double bound,
                                size_t most_outside, size_t *outside)
 {
   double sum = 0;
   size_t k;
   *outside = 0;
-  for (k = 0; k < count; k++) {
+  for (k = 0; k < count; k += stride) {
     double e2 = transfer_error2(m, H, pool ? pool[k] : k);
     *outside += !(e2 < threshold * threshold);
     sum += fmi_marginal_loss(e2, threshold);
@@ -115,6 +120,12 @@ static double homography_score(const fmi_matches *m, const double H[9],
       return HUGE_VAL;
   }
   return sum;
+}
+
+/* Every how many matches of count the plane samples are scored. */
+static size_t subset_stride(size_t count)
+{
+  return count > FMI_PLANE_SUBSET ? count / FMI_PLANE_SUBSET : 1;
 }
 
 static void draw_indices(fmi_rng *rng, size_t n, const size_t *from,
@@ -140,8 +151,15 @@ static int dominant_homography(const fmi_matches *m, double threshold,
                                double H[9], size_t *held)
 {
   double best = HUGE_VAL, G[9];
-  size_t k, outside, count, i;
+  size_t stride = subset_stride(m->n), visited = (m->n + stride - 1) / stride;
+  size_t k, outside, count, i, most_outside;
+  double need = (double)least / (double)stride;
   int found = 0;
+  /* Three binomial standard errors of slack for a subset's count. */
+  if (stride > 1)
+    need -= 3 * sqrt(need);
+  most_outside = need > 0 && (double)visited > need
+                     ? visited - (size_t)need : visited;
   for (k = 0; k < FMI_PLANE_SAMPLES; k++) {
     size_t idx[4];
     double score;
@@ -150,8 +168,8 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     draw_indices(&rng, m->n, NULL, idx, 4);
     if (!fit_homography(m, idx, 4, G))
       continue;
-    score = homography_score(m, G, NULL, m->n, threshold, best,
-                             m->n - least, &outside);
+    score = homography_score(m, G, NULL, m->n, stride, threshold, best,
+                             most_outside, &outside);
     if (score < best) {
       best = score;
       memcpy(H, G, sizeof G);
@@ -164,8 +182,10 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     if (transfer_error2(m, H, i) < threshold * threshold)
       pool[count++] = i;
   if (count >= 4 && fit_homography(m, pool, count, G) &&
-      homography_score(m, G, NULL, m->n, threshold, best, m->n,
-                       &outside) < best) {
+      homography_score(m, G, NULL, m->n, 1, threshold, HUGE_VAL, m->n,
+                       &outside) < homography_score(m, H, NULL, m->n, 1,
+                                                    threshold, HUGE_VAL,
+                                                    m->n, &i)) {
     memcpy(H, G, sizeof G);
     count = m->n - outside;
   }
@@ -256,7 +276,8 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
                           double H[9])
 {
   double best = HUGE_VAL;
-  size_t k, outside = count;
+  size_t k, outside = count, stride = subset_stride(count);
+  int found = 0;
   for (k = 0; k < FMI_PLANE_SAMPLES && count >= 4; k++) {
     size_t idx[4], over;
     double G[9], score;
@@ -265,13 +286,17 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
     draw_indices(&rng, count, pool, idx, 4);
     if (!fit_homography(m, idx, 4, G))
       continue;
-    score = homography_score(m, G, pool, count, band, best, count, &over);
+    score = homography_score(m, G, pool, count, stride, band, best, count,
+                             &over);
     if (score < best) {
       best = score;
       memcpy(H, G, 9 * sizeof *H);
       outside = over;
+      found = 1;
     }
   }
+  if (found && stride > 1) /* the subset chose H; every match counts */
+    homography_score(m, H, pool, count, 1, band, HUGE_VAL, count, &outside);
   return outside;
 }
 

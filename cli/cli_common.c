@@ -8,9 +8,27 @@
 
 #include "cli_common.h"
 
+/* Where cli_error writes instead of stderr, when set. */
+static char *capture_buf;
+static size_t capture_size;
+
+void cli_error_capture(char *buf, size_t size)
+{
+  capture_buf = size > 0 ? buf : NULL;
+  capture_size = size;
+  if (capture_buf)
+    capture_buf[0] = '\0';
+}
+
 void cli_error(const char *prog, const char *fmt, ...)
 {
   va_list args;
+  if (capture_buf) {
+    va_start(args, fmt);
+    vsnprintf(capture_buf, capture_size, fmt, args);
+    va_end(args);
+    return;
+  }
   fprintf(stderr, "%s: error: ", prog);
   va_start(args, fmt);
   vfprintf(stderr, fmt, args);
@@ -269,25 +287,35 @@ void cli_matches_free(cli_matches *m)
 
 /* ---- options from the table -------------------------------------------- */
 
+int cli_table_option_index(fm_option_table table, const char *arg)
+{
+  const char *eq;
+  char name[64];
+  size_t len;
+  if (strncmp(arg, "--", 2) != 0)
+    return -1;
+  arg += 2;
+  eq = strchr(arg, '=');
+  len = eq ? (size_t)(eq - arg) : strlen(arg);
+  if (len >= sizeof name)
+    return -1;
+  memcpy(name, arg, len);
+  name[len] = '\0';
+  return fm_options_find(table, name);
+}
+
 int cli_parse_table_option(const char *prog, fm_option_table table,
                            void *object, cli_setter set,
                            cli_messenger message, int argc, char **argv,
                            int *i)
 {
   const char *arg = argv[*i], *eq, *value;
-  char name[64];
-  size_t len;
-  if (strncmp(arg, "--", 2) != 0)
+  int k = cli_table_option_index(table, arg);
+  const char *name;
+  if (k < 0)
     return 0;
-  arg += 2;
+  name = fm_options_name(table, (size_t)k);
   eq = strchr(arg, '=');
-  len = eq ? (size_t)(eq - arg) : strlen(arg);
-  if (len >= sizeof name)
-    return 0;
-  memcpy(name, arg, len);
-  name[len] = '\0';
-  if (fm_options_find(table, name) < 0)
-    return 0;
   if (eq) {
     value = eq + 1;
   } else if (*i + 1 < argc) {
@@ -377,16 +405,57 @@ static void print_wrapped(FILE *out, const char *text, int indent, int width)
   fputc('\n', out);
 }
 
+/* The "a|b|c" list of the methods that read an option, as "a, b and c". */
+static void methods_text(const char *list, char *buf, size_t size)
+{
+  size_t used = 0;
+  buf[0] = '\0';
+  while (*list && used < size) {
+    size_t n = strcspn(list, "|");
+    const char *sep = list[n] == '\0'                ? ""
+                      : strchr(list + n + 1, '|') ? ", "
+                                                  : " and ";
+    int w = snprintf(buf + used, size - used, "%.*s%s", (int)n, list, sep);
+    if (w < 0)
+      break;
+    used += (size_t)w;
+    list += n + (list[n] == '|');
+  }
+}
+
+int cli_check_options_read(const char *prog, const fm_estimator *e,
+                           const unsigned char *given)
+{
+  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
+  char method[64];
+  fm_estimator_get_string(e, "method", method, sizeof method);
+  for (i = 0; i < count; i++) {
+    const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
+    char readers[256];
+    if (!given[i] || fm_options_read_by(name, method) != 0)
+      continue;
+    methods_text(fm_options_methods(FM_TABLE_ESTIMATOR, i), readers,
+                 sizeof readers);
+    cli_error(prog, "option --%s is not read by method %s, only by %s "
+              "(choose one with --method)", name, method, readers);
+    return 0;
+  }
+  return 1;
+}
+
 void cli_print_table_help(FILE *out, fm_option_table table)
 {
   size_t i, count = fm_options_count(table);
   for (i = 0; i < count; i++) {
-    char line[512];
+    char line[1024], methods[256] = "";
+    if (fm_options_methods(table, i)[0])
+      methods_text(fm_options_methods(table, i), methods, sizeof methods);
     fprintf(out, "  --%s %s\n", fm_options_name(table, i),
             fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE");
-    snprintf(line, sizeof line, "%s (default %s; %s)",
+    snprintf(line, sizeof line, "%s (default %s; %s)%s%s%s",
              fm_options_doc(table, i), fm_options_default(table, i),
-             fm_options_values(table, i));
+             fm_options_values(table, i), methods[0] ? " Read by methods: " : "",
+             methods, methods[0] ? "." : "");
     print_wrapped(out, line, 6, 78);
   }
 }

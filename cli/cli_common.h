@@ -29,6 +29,11 @@ void cli_error(const char *prog, const char *fmt, ...)
 #endif
     ;
 
+/* Makes cli_error write its message (without "PROG: error: ") into buf
+ * instead of standard error, until called with size 0. For one thread
+ * only: the one that reads the files. */
+void cli_error_capture(char *buf, size_t size);
+
 /* Matches read from a file: n of them, x1 and x2 as n x 2 arrays. */
 typedef struct cli_matches {
   size_t n;
@@ -69,6 +74,18 @@ int cli_parse_table_option(const char *prog, fm_option_table table,
                            void *object, cli_setter set,
                            cli_messenger message, int argc, char **argv,
                            int *i);
+
+/* The index in table of the option that arg ("--NAME" or "--NAME=VALUE")
+ * names, or -1. */
+int cli_table_option_index(fm_option_table table, const char *arg);
+
+/* An option given for a method that ignores it would change nothing: most
+ * likely the method is not the one meant. Returns 1 when every estimator
+ * option marked in given (one flag per option of the table) is read by e's
+ * method; else prints an error naming the methods that read it and returns
+ * 0. */
+int cli_check_options_read(const char *prog, const fm_estimator *e,
+                           const unsigned char *given);
 
 /* If argv[*i] is "--NAME VALUE" or "--NAME=VALUE", stores VALUE in *value,
  * advances *i past it and returns 1. Returns 0 when argv[*i] is another

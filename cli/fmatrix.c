@@ -47,6 +47,7 @@ static void usage(FILE *out)
 typedef struct run_options {
   const char *path, *covariances, *mask;
   int json, verbose;
+  unsigned char *given; /* per estimator option: set on the command line */
 } run_options;
 
 static fm_status set_estimator(void *e, const char *name, const char *value)
@@ -67,13 +68,16 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
   int i = 1;
   while (i < argc) {
     const char *arg = argv[i];
+    int k = cli_table_option_index(FM_TABLE_ESTIMATOR, arg);
     int got = cli_parse_table_option(prog, FM_TABLE_ESTIMATOR, e,
                                      set_estimator, estimator_message, argc,
                                      argv, &i);
     if (got < 0)
       return CLI_EXIT_USAGE;
-    if (got > 0)
+    if (got > 0) {
+      opts->given[k] = 1;
       continue;
+    }
     if ((got = cli_standard_flag(prog, arg, usage)) >= 0)
       return got;
     got = cli_value_option(prog, "covariances", "a file name", argc, argv, &i,
@@ -107,7 +111,7 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     }
     i++;
   }
-  return -1;
+  return cli_check_options_read(prog, e, opts->given) ? -1 : CLI_EXIT_USAGE;
 }
 
 static double seconds_now(void)
@@ -448,9 +452,12 @@ static int run(fm_estimator *e, const run_options *opts)
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, NULL, NULL, 0, 0};
+  run_options opts = {NULL, NULL, NULL, 0, 0, NULL};
   int code;
-  if (!e) {
+  opts.given = calloc(fm_options_count(FM_TABLE_ESTIMATOR), 1);
+  if (!e || !opts.given) {
+    fm_estimator_free(e);
+    free(opts.given);
     cli_error(prog, "out of memory");
     return CLI_EXIT_FAILURE;
   }
@@ -458,6 +465,7 @@ int main(int argc, char **argv)
   if (code < 0)
     code = run(e, &opts);
   fm_estimator_free(e);
+  free(opts.given);
   /* A full disk or a closed standard output is no success. */
   if (!cli_close_output(prog, stdout, "<stdout>") && code == CLI_EXIT_OK)
     code = CLI_EXIT_OUTPUT;

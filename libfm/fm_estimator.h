@@ -195,6 +195,11 @@ FM_API double fm_result_condition_number(const fm_result *self);
 /* The method and normalisation that produced the result (option values). */
 FM_API const char *fm_result_method(const fm_result *self);
 FM_API const char *fm_result_normalization(const fm_result *self);
+/* Whether the estimate read the estimator option called name: 1 when its
+ * method reads it (fm_options_read_by), 0 when the option's value played no
+ * part, -1 for an unknown option or a NULL result. The estimator accepts
+ * every option whatever the method; this tells which ones mattered. */
+FM_API int fm_result_option_read(const fm_result *self, const char *name);
 
 /* Method "nonlinear": the criterion and optimizer ("" for the linear
  * methods; "reweighted-8point" for criterion "iterative-linear", which is

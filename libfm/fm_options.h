@@ -49,6 +49,17 @@ FM_API const char *fm_options_default(fm_option_table table, size_t index);
  * "[0, 1]" for a range, "true|false" for a boolean. */
 FM_API const char *fm_options_values(fm_option_table table, size_t index);
 
+/* The values of option "method" that read option number index, as
+ * "nonlinear|lmeds|ransac"; "" when every method reads it (and for the
+ * options of FM_TABLE_SYNTH). NULL for an invalid index. */
+FM_API const char *fm_options_methods(fm_option_table table, size_t index);
+
+/* Whether the estimation method called method (a value of option
+ * "method") reads the estimator option called name: 1 when it does, 0 when
+ * it ignores it, -1 for an unknown option or method. The front ends refuse
+ * an option given explicitly for a method that does not read it. */
+FM_API int fm_options_read_by(const char *name, const char *method);
+
 #ifdef __cplusplus
 }
 #endif

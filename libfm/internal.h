@@ -26,6 +26,10 @@ typedef struct fmi_option_def {
   const char *default_text; /* parsed at run time: one source of truth */
   const char *values_text;  /* "a|b|c" for a choice, "[lo, hi]" for ranges */
   const char *doc;
+  /* The values of option "method" that read the option, "a|b", or NULL
+   * when every method does (and for tables without methods): the front
+   * ends refuse an option given for a method that would ignore it. */
+  const char *methods;
 } fmi_option_def;
 
 /* A stored value: `real` for doubles, `integer` for ints, booleans and the
@@ -78,7 +82,8 @@ enum { FMI_REFINE_NONE, FMI_REFINE_EPIPOLAR, FMI_REFINE_SAMPSON,
 enum { FMI_OPTIMIZER_MINPACK, FMI_OPTIMIZER_NLOPT };
 enum { FMI_INITIAL_8POINT, FMI_INITIAL_8POINT_FIXED, FMI_INITIAL_RANK2 };
 /* Choices of "normalization", in table order. */
-enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE };
+enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE,
+       FMI_NORM_ISOTROPIC_RMS };
 
 /* Order of the synthetic scene's options in its table. */
 enum {

@@ -100,6 +100,20 @@ static fm_status isotropic(const fmi_point_stats *st, double T[9])
   return FM_OK;
 }
 
+/* The isotropic scaling of COLMAP and MATLAB: centroid to the origin, RMS
+ * distance to the origin sqrt(2), i.e. s^2 (var_x + var_y) = 2. */
+static fm_status isotropic_rms(const fmi_point_stats *st, double T[9])
+{
+  double rms = sqrt(st->scatter[0] + st->scatter[2]), s;
+  if (!(rms > 0) || !isfinite(rms))
+    return FM_EDEGENERATE;
+  s = sqrt(2.0) / rms;
+  T[0] = s; T[1] = 0; T[2] = -s * st->centroid[0];
+  T[3] = 0; T[4] = s; T[5] = -s * st->centroid[1];
+  T[6] = 0; T[7] = 0; T[8] = 1;
+  return FM_OK;
+}
+
 /* The affine variant: centroid to the origin and both principal moments
  * equal to one, T = [S^-1/2, -S^-1/2 c; 0 0 1] with S the scatter matrix. */
 static fm_status affine(const fmi_point_stats *st, double T[9])
@@ -138,6 +152,7 @@ fm_status fmi_normalization(int kind, const fmi_point_stats *st, double T[9])
   case FMI_NORM_NONE: memcpy(T, identity, sizeof identity); return FM_OK;
   case FMI_NORM_ISOTROPIC: return isotropic(st, T);
   case FMI_NORM_AFFINE: return affine(st, T);
+  case FMI_NORM_ISOTROPIC_RMS: return isotropic_rms(st, T);
   }
   return FM_EINVAL;
 }

@@ -67,6 +67,42 @@ const char *fm_options_values(fm_option_table table, size_t index)
   return def ? def->values_text : NULL;
 }
 
+const char *fm_options_methods(fm_option_table table, size_t index)
+{
+  const fmi_option_def *def = option_at(table, index);
+  if (!def)
+    return NULL;
+  return def->methods ? def->methods : "";
+}
+
+/* 1 when `name` is one of the '|'-separated names of list. */
+static int in_list(const char *list, const char *name)
+{
+  size_t len = strlen(name);
+  while (*list) {
+    size_t n = strcspn(list, "|");
+    if (n == len && strncmp(list, name, n) == 0)
+      return 1;
+    list += n;
+    if (*list == '|')
+      list++;
+  }
+  return 0;
+}
+
+int fm_options_read_by(const char *name, const char *method)
+{
+  const fmi_option_def *def;
+  int k = fm_options_find(FM_TABLE_ESTIMATOR, name);
+  if (k < 0 || !method)
+    return -1;
+  def = option_at(FM_TABLE_ESTIMATOR, (size_t)k);
+  if (!in_list(option_at(FM_TABLE_ESTIMATOR, FMI_EST_METHOD)->values_text,
+               method))
+    return -1;
+  return !def->methods || in_list(def->methods, method);
+}
+
 /* ---- parsing -------------------------------------------------------------- */
 
 /* Index of `text` among the '|'-separated names of a choice, or -1. */

@@ -7,6 +7,13 @@
  * the Octave and CLI front ends can pass any seed unchanged. */
 #define FMI_SEED_RANGE "[0, 9007199254740991]"
 
+/* The last field of an estimator option: the methods that read it (NULL:
+ * every method). The sampling methods draw subsamples; the refining ones
+ * iterate to a tolerance (lmeds and ransac in their final refinement, the
+ * M-estimator in its reweighting). */
+#define FMI_SAMPLING_METHODS "lmeds|ransac"
+#define FMI_REFINING_METHODS "nonlinear|lmeds|m-estimator|ransac"
+
 static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_METHOD] = {
     "method", FM_OPTION_CHOICE, "ransac",
@@ -18,13 +25,18 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "threshold-marginalised score, local optimisation, a plane degeneracy "
     "test and a maximum-likelihood refinement of the inliers"},
   [FMI_EST_NORMALIZATION] = {
-    "normalization", FM_OPTION_CHOICE, "isotropic", "none|isotropic|affine",
+    "normalization", FM_OPTION_CHOICE, "isotropic",
+    "none|isotropic|affine|isotropic-rms",
     "coordinate normalisation before solving (Sect. 3.2.5): none, Hartley's "
-    "isotropic scaling, or affine to unit principal moments"},
+    "isotropic scaling to mean distance sqrt(2) from the centroid (as the "
+    "review and OpenCV), affine to unit principal moments, or isotropic "
+    "scaling to RMS distance sqrt(2) (as COLMAP and MATLAB)",
+    "7point|8point|8point-fixed|rank2|nonlinear|m-estimator"},
   [FMI_EST_ENFORCE_RANK2] = {
     "enforce-rank2", FM_OPTION_BOOL, "true", "true|false",
     "replace the linear 8-point solution by the closest rank-2 matrix "
-    "(Sect. 3.2.3); false returns the raw least-squares F"},
+    "(Sect. 3.2.3); false returns the raw least-squares F",
+    "8point|8point-fixed|nonlinear|m-estimator"},
   [FMI_EST_RANK_TOLERANCE] = {
     "rank-tolerance", FM_OPTION_DOUBLE, "1e-10", "[0, 0.1]",
     "relative singular value of the normalised U_n below which the linear "
@@ -38,80 +50,98 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "images (eq. 15), the gradient-weighted Sampson distance (eq. 21), the "
     "reprojection error with the structure optimised out (eqs. 22-23), or "
     "the reweighted 8-point iterations of 3.4.1, whose fixed point is near "
-    "eq. 15's minimiser but not on it"},
+    "eq. 15's minimiser but not on it",
+    "nonlinear"},
   [FMI_EST_OPTIMIZER] = {
     "optimizer", FM_OPTION_CHOICE, "minpack", "minpack|nlopt",
     "minimiser of method nonlinear: MINPACK Levenberg-Marquardt over the "
     "36-map parameterisation (Sect. 3.4.2), or NLopt SLSQP over the unit "
-    "9-vector with det F = 0"},
+    "9-vector with det F = 0",
+    "nonlinear"},
   [FMI_EST_INITIAL] = {
     "initial", FM_OPTION_CHOICE, "8point", "8point|8point-fixed|rank2",
-    "linear method giving the starting point of method nonlinear"},
+    "linear method giving the starting point of method nonlinear",
+    "nonlinear"},
   [FMI_EST_TOLERANCE] = {
     "tolerance", FM_OPTION_DOUBLE, "1e-10", "[1e-15, 0.1]",
     "relative change of the cost and of the parameters at which method "
-    "nonlinear stops"},
+    "nonlinear stops",
+    FMI_REFINING_METHODS},
   [FMI_EST_MAX_EVALUATIONS] = {
     "max-evaluations", FM_OPTION_INT, "1000", "[1, 100000000]",
     "most evaluations of the criterion (iterations of iterative-linear) "
-    "method nonlinear makes"},
+    "method nonlinear makes",
+    FMI_REFINING_METHODS},
   [FMI_EST_MAP_SWITCH_RATIO] = {
     "map-switch-ratio", FM_OPTION_DOUBLE, "0.5", "[0, 1]",
     "re-choose the parameterisation map (Sect. 3.4.2) when the current one's "
-    "quality falls below this share of the best map's; 0 never switches"},
+    "quality falls below this share of the best map's; 0 never switches",
+    "nonlinear|lmeds|ransac"},
   [FMI_EST_SEED] = {
     "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
     "seed of the random streams of the robust methods (lmeds, ransac); the "
-    "other methods are deterministic"},
+    "other methods are deterministic",
+    FMI_SAMPLING_METHODS},
   [FMI_EST_THREADS] = {
     "threads", FM_OPTION_INT, "1", "[0, 1024]",
     "threads the robust methods sample with; 0 uses every core. Results are "
-    "bit-identical for every value"},
+    "bit-identical for every value",
+    FMI_SAMPLING_METHODS},
   [FMI_EST_THRESHOLD] = {
     "threshold", FM_OPTION_DOUBLE, "3", "[1e-9, 1e9]",
     "method ransac: largest residual, pixels (on option distance), that an "
-    "inlier may have; the score marginalises over every threshold below it"},
+    "inlier may have; the score marginalises over every threshold below it",
+    "ransac"},
   [FMI_EST_CONFIDENCE] = {
     "confidence", FM_OPTION_DOUBLE, "0.99", "[0.5, 0.999999]",
     "probability that at least one subsample is free of outliers (eq. 30): "
-    "sets the number of subsamples of lmeds, and when ransac stops"},
+    "sets the number of subsamples of lmeds, and when ransac stops",
+    FMI_SAMPLING_METHODS},
   [FMI_EST_MAX_ITERATIONS] = {
     "max-iterations", FM_OPTION_INT, "1000000", "[1, 1000000000]",
-    "most subsamples the robust methods draw"},
+    "most subsamples the robust methods draw",
+    FMI_SAMPLING_METHODS},
   [FMI_EST_OUTLIER_FRACTION] = {
     "outlier-fraction", FM_OPTION_DOUBLE, "0.4", "[0, 0.99]",
     "method lmeds: the fraction of outliers the number of subsamples of "
-    "eq. (30) allows for (the review's 40 %)"},
+    "eq. (30) allows for (the review's 40 %)",
+    "lmeds"},
   [FMI_EST_BUCKETS] = {
     "buckets", FM_OPTION_INT, "8", "[0, 1000]",
     "method lmeds: subsamples take matches from distinct cells of a "
-    "buckets x buckets grid over image 1 (Sect. 3.7.2); 0 samples uniformly"},
+    "buckets x buckets grid over image 1 (Sect. 3.7.2); 0 samples uniformly",
+    "lmeds"},
   [FMI_EST_INLIER_SIGMAS] = {
     "inlier-sigmas", FM_OPTION_DOUBLE, "2.5", "[0.5, 100]",
     "methods lmeds and m-estimator: a match is an inlier when its residual "
     "is at most this many robust standard deviations (eq. 29; the review's "
-    "2.5)"},
+    "2.5)",
+    "lmeds|m-estimator"},
   [FMI_EST_WEIGHT] = {
     "weight", FM_OPTION_CHOICE, "tukey",
     "huber|cauchy|fair|l1-l2|geman-mcclure|welsch|tukey|tri-weight",
     "method m-estimator: the weight function w(r / sigma) of the "
-    "reweighted least squares, eq. (28); tukey has c = 4.6851 (Sect. 4)"},
+    "reweighted least squares, eq. (28); tukey has c = 4.6851 (Sect. 4)",
+    "m-estimator"},
   [FMI_EST_DISTANCE] = {
     "distance", FM_OPTION_CHOICE, "sampson", "sampson|symmetric",
     "methods m-estimator and ransac: the residual of a match, in pixels: "
     "the Sampson distance (eq. 21) or the symmetric epipolar distance "
-    "sqrt((d1^2 + d2^2) / 2)"},
+    "sqrt((d1^2 + d2^2) / 2)",
+    "m-estimator|ransac"},
   [FMI_EST_REFINE] = {
     "refine", FM_OPTION_CHOICE, "sampson",
     "none|epipolar|sampson|reprojection",
     "methods lmeds and ransac: the criterion of method nonlinear minimised "
     "over the inliers at the end, or none; sampson, the maximum-likelihood "
     "criterion to first order, gives the estimates of reprojection (the "
-    "exact one) to 1e-5 px at a fraction of the cost"},
+    "exact one) to 1e-5 px at a fraction of the cost",
+    FMI_SAMPLING_METHODS},
   [FMI_EST_SORTED] = {
     "sorted", FM_OPTION_BOOL, "false", "true|false",
     "method ransac: the matches come best first (e.g. by descriptor "
-    "distance); sample the best ones first (PROSAC)"},
+    "distance); sample the best ones first (PROSAC)",
+    "ransac"},
 };
 
 static const fmi_option_def synth_options[FMI_SYN_COUNT] = {

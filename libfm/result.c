@@ -118,6 +118,11 @@ const char *fm_result_normalization(const fm_result *self)
   return self ? self->normalization_name : "";
 }
 
+int fm_result_option_read(const fm_result *self, const char *name)
+{
+  return self ? fm_options_read_by(name, self->method_name) : -1;
+}
+
 const char *fm_result_criterion(const fm_result *self)
 {
   return self ? self->criterion_name : "";

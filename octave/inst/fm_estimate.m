@@ -12,8 +12,8 @@
 %
 %       [x2(i,:) 1] * F * [x1(i,:) 1]' = 0,   that is x2' * F * x1 = 0
 %
-%   (OpenCV, MATLAB, Hartley-Zisserman; Zhang's review writes m' F m' = 0
-%   with the images swapped, so its F is the transpose of this one). F has
+%   (OpenCV, MATLAB, Hartley-Zisserman; Zhang's review writes m^T F m' = 0,
+%   m in image 1 and m' in image 2, so its F is the transpose of this one). F has
 %   unit Frobenius norm and its entry of largest magnitude is positive.
 %   Coordinates are normalised inside every method and F is mapped back.
 %   The default method, ransac, is robust: it finds the false matches and
@@ -46,7 +46,10 @@
 %   Names are those of libfm's options table (fm_options), matched ignoring
 %   case, '-' and '_': 'Method', 'enforce-rank2' and 'EnforceRank2' are all
 %   accepted. Values are strings or real scalars, and logicals for the
-%   true|false options only.
+%   true|false options only. An option the chosen method does not read is
+%   refused (fmatrix:invalidOption, naming the methods that read it);
+%   fm_options lists them in its field methods. How the distances relate
+%   to OpenCV's and MATLAB's thresholds: `man fmatrix`, section DISTANCES.
 %   method 7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac (default ransac)
 %                   7point: exact solution from 7 matches, Sect. 3.1;
 %                   8point: eigen analysis by SVD, Sect. 3.2.2, then rank 2;
@@ -64,8 +67,12 @@
 %                   the inliers and their noise from a mixture fit (the
 %                   search repeated at the band that noise needs), then
 %                   'Refine' over the inliers.
-%   normalization   none|isotropic|affine (default isotropic)
-%                   coordinate normalisation before solving, Sect. 3.2.5.
+%   normalization   none|isotropic|affine|isotropic-rms (default isotropic)
+%                   coordinate normalisation before solving, Sect. 3.2.5:
+%                   isotropic to mean distance sqrt(2) from the centroid
+%                   (the review, OpenCV), isotropic-rms to RMS distance
+%                   sqrt(2) (COLMAP, MATLAB: reproduces their estimates).
+%                   Not read by lmeds and ransac.
 %   enforce-rank2   true|false (default true)
 %                   closest rank-2 matrix after the linear 8-point solution.
 %   rank-tolerance  [0, 0.1] (default 1e-10)
@@ -269,7 +276,13 @@ end
 %!error id=fmatrix:tooFewMatches fm_estimate (x1(1:6,:), x2(1:6,:), 'Method', '7point')
 %!error id=fmatrix:sizeMismatch fm_estimate (x1, x2(1:10,:))
 %!error id=fmatrix:invalidInput fm_estimate (x1', x2')
-%!error id=fmatrix:invalidInput fm_estimate (single (x1), x2)
+%!test
+%! % Points of class single, as MATLAB's feature locations are.
+%! assert (fm_estimate (single (x1), single (x2)), ...
+%!         fm_estimate (double (single (x1)), double (single (x2))));
+%!error <give x1' for 2-by-n data> fm_estimate (x1', x2')
+%!error id=fmatrix:invalidInput fm_estimate (x1 > 0, x2)
+%!error <not read by method ransac> fm_estimate (x1, x2, 'Criterion', 'epipolar')
 %!error id=fmatrix:invalidInput fm_estimate (x1 + 1i, x2)
 %!error id=fmatrix:invalidInput fm_estimate ('abc', x2)
 %!error id=fmatrix:invalidOption fm_estimate (x1, x2, 'Methodx', '8point')

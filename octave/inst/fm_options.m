@@ -9,7 +9,9 @@
 %   fm_estimate and of the fmatrix command) or 'synth' (fm_synth, fmsynth).
 %   Without an output the table is printed; otherwise opts is a struct
 %   array with the fields name, type ('double', 'int', 'bool' or 'choice'),
-%   default and values (as text) and doc. These names are the ones the C
+%   default and values (as text), doc, and methods: the values of option
+%   method that read the option, as 'nonlinear|lmeds|ransac' ('' when every
+%   method does; fm_estimate refuses it for the others). These names are the ones the C
 %   API, the command-line flags and the Octave functions accept.
 %
 % OPTIONS

@@ -208,7 +208,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     fmx_fail("outOfMemory", "out of memory");
   target = fmx_estimator_target(e);
   if (!fmx_apply_options(&target, nrhs - first_option, prhs + first_option,
-                         &err)) {
+                         &err) ||
+      !fmx_check_options_read(e, nrhs - first_option, prhs + first_option,
+                              &err)) {
     fm_estimator_free(e);
     fmx_raise(&err);
   }

@@ -1,6 +1,7 @@
 /* Helpers shared by libfm's MEX functions. */
 #include <ctype.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -57,9 +58,30 @@ void fmx_check_nargs(const char *fn, int nrhs, int min, int max, int nlhs,
     fmx_fail("usage", "usage: %s (see help %s)", usage, fn);
 }
 
-static int is_real_double(const mxArray *a)
+/* Real numeric arrays of every class are read: MATLAB's feature locations
+ * are single, and integer pixel positions are common. */
+static int is_real_numeric(const mxArray *a)
 {
-  return mxIsDouble(a) && !mxIsComplex(a) && !mxIsSparse(a);
+  return mxIsNumeric(a) && !mxIsComplex(a) && !mxIsSparse(a);
+}
+
+/* Element k of a real numeric array as a double: exact for every class but
+ * (u)int64 beyond 2^53, which rounds. */
+static double element(const mxArray *a, size_t k)
+{
+  const void *p = mxGetData(a);
+  switch (mxGetClassID(a)) {
+  case mxSINGLE_CLASS: return ((const float *)p)[k];
+  case mxINT8_CLASS: return ((const int8_t *)p)[k];
+  case mxUINT8_CLASS: return ((const uint8_t *)p)[k];
+  case mxINT16_CLASS: return ((const int16_t *)p)[k];
+  case mxUINT16_CLASS: return ((const uint16_t *)p)[k];
+  case mxINT32_CLASS: return ((const int32_t *)p)[k];
+  case mxUINT32_CLASS: return ((const uint32_t *)p)[k];
+  case mxINT64_CLASS: return (double)((const int64_t *)p)[k];
+  case mxUINT64_CLASS: return (double)((const uint64_t *)p)[k];
+  default: return ((const double *)p)[k];
+  }
 }
 
 void fmx_describe(const mxArray *a, char *buf, size_t size)
@@ -75,31 +97,35 @@ void fmx_describe(const mxArray *a, char *buf, size_t size)
     snprintf(buf + used, size - used, " %s", mxGetClassName(a));
 }
 
-/* An n x cols real double matrix; [] (0 x 0) counts as no rows. */
+/* An n x cols real numeric matrix; [] (0 x 0) counts as no rows. A
+ * cols x n matrix is refused with a word on the orientation, never
+ * transposed: which way the user meant is not ours to guess. */
 static void check_rows(const mxArray *a, const char *name, size_t cols,
                        const char *what)
 {
   char given[64];
-  if (is_real_double(a) && mxGetNumberOfDimensions(a) == 2 &&
-      (mxGetN(a) == cols || (mxGetM(a) == 0 && mxGetN(a) == 0)))
+  int matrix = is_real_numeric(a) && mxGetNumberOfDimensions(a) == 2;
+  if (matrix && (mxGetN(a) == cols || (mxGetM(a) == 0 && mxGetN(a) == 0)))
     return;
   fmx_describe(a, given, sizeof given);
-  fmx_fail("invalidInput", "%s must be an n-by-%zu real double matrix%s, "
-           "not %s", name, cols, what, given);
+  if (matrix && mxGetM(a) == cols)
+    fmx_fail("invalidInput", "%s must be an n-by-%zu real matrix%s, one row "
+             "per match, not %s: give %s' for %zu-by-n data", name, cols,
+             what, given, name, cols);
+  fmx_fail("invalidInput", "%s must be an n-by-%zu real matrix%s (double, "
+           "single or integer), not %s", name, cols, what, given);
 }
 
 double *fmx_rows(const mxArray *a, const char *name, size_t cols, size_t *n)
 {
   size_t rows, i, j;
-  const double *in;
   double *out;
   check_rows(a, name, cols, "");
   rows = mxGetM(a);
-  in = mxGetPr(a);
   out = mxMalloc((rows ? cols * rows : 1) * sizeof *out);
   for (i = 0; i < rows; i++)
     for (j = 0; j < cols; j++)
-      out[cols * i + j] = in[i + rows * j];
+      out[cols * i + j] = element(a, i + rows * j);
   *n = rows;
   return out;
 }
@@ -113,19 +139,17 @@ double *fmx_points(const mxArray *a, const char *name, size_t *n)
 void fmx_matrix(const mxArray *a, const char *name,
                 size_t rows, size_t cols, double *out)
 {
-  const double *in;
   size_t i, j;
   char given[64];
-  if (!is_real_double(a) || mxGetNumberOfDimensions(a) != 2 ||
+  if (!is_real_numeric(a) || mxGetNumberOfDimensions(a) != 2 ||
       mxGetM(a) != rows || mxGetN(a) != cols) {
     fmx_describe(a, given, sizeof given);
-    fmx_fail("invalidInput", "%s must be a %zu-by-%zu real double "
-             "matrix, not %s", name, rows, cols, given);
+    fmx_fail("invalidInput", "%s must be a %zu-by-%zu real matrix, not %s",
+             name, rows, cols, given);
   }
-  in = mxGetPr(a);
   for (i = 0; i < rows; i++)
     for (j = 0; j < cols; j++)
-      out[cols * i + j] = in[i + rows * j];
+      out[cols * i + j] = element(a, i + rows * j);
 }
 
 mxArray *fmx_create_matrix(const double *in, size_t rows, size_t cols)
@@ -349,6 +373,31 @@ int fmx_apply_options(const fmx_options_target *t, int nrhs,
     mxGetString(prhs[k], user, sizeof user);
     if (!set_value(t, (size_t)index, user, prhs[k + 1], err))
       return 0;
+  }
+  return 1;
+}
+
+int fmx_check_options_read(const fm_estimator *e, int nrhs,
+                           const mxArray *prhs[], fmx_error *err)
+{
+  char method[64];
+  int k;
+  snprintf(err->id, sizeof err->id, "fmatrix:invalidOption");
+  fm_estimator_get_string(e, "method", method, sizeof method);
+  /* The pairs were applied: every name is a string of a known option. */
+  for (k = 0; k + 1 < nrhs; k += 2) {
+    char user[64];
+    int index;
+    mxGetString(prhs[k], user, sizeof user);
+    index = find_option(FM_TABLE_ESTIMATOR, user);
+    if (index >= 0 &&
+        fm_options_read_by(fm_options_name(FM_TABLE_ESTIMATOR,
+                                           (size_t)index), method) == 0) {
+      snprintf(err->message, sizeof err->message, "option '%s' is not read "
+               "by method %s, only by %s (choose one with 'Method')", user,
+               method, fm_options_methods(FM_TABLE_ESTIMATOR, (size_t)index));
+      return 0;
+    }
   }
   return 1;
 }

@@ -74,4 +74,10 @@ fmx_options_target fmx_synth_target(fm_synth *s);
 int fmx_apply_options(const fmx_options_target *target,
                       int nrhs, const mxArray *prhs[], fmx_error *err);
 
+/* After fmx_apply_options on an estimator: refuses (returns 0 and fills
+ * err, fmatrix:invalidOption) an option of the pairs that the estimator's
+ * method does not read, naming the methods that do. */
+int fmx_check_options_read(const fm_estimator *e, int nrhs,
+                           const mxArray *prhs[], fmx_error *err);
+
 #endif /* FM_MEX_H */

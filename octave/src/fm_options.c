@@ -20,7 +20,8 @@ static const char *type_name(fm_option_type t)
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-  static const char *fields[] = {"name", "type", "default", "values", "doc"};
+  static const char *fields[] = {"name", "type", "default", "values", "doc",
+                                 "methods"};
   char which[32] = "estimator";
   fm_option_table table;
   size_t i, count;
@@ -43,7 +44,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                 fm_options_doc(table, i));
     return;
   }
-  plhs[0] = mxCreateStructMatrix(count, 1, 5, fields);
+  plhs[0] = mxCreateStructMatrix(count, 1, 6, fields);
   for (i = 0; i < count; i++) {
     mxSetField(plhs[0], i, "name", mxCreateString(fm_options_name(table, i)));
     mxSetField(plhs[0], i, "type",
@@ -53,5 +54,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     mxSetField(plhs[0], i, "values",
                mxCreateString(fm_options_values(table, i)));
     mxSetField(plhs[0], i, "doc", mxCreateString(fm_options_doc(table, i)));
+    /* The methods that read the option, '' when all do. */
+    mxSetField(plhs[0], i, "methods",
+               mxCreateString(fm_options_methods(table, i)));
   }
 }

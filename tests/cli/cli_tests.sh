@@ -391,6 +391,24 @@ robust-json)
   ! grep -F '"inliers": ' out.txt | grep -qF '0' || fail "8point: an outlier in the mask"
   run "$fmatrix" --verbose --method 8point m.txt; expect_code 0
   ! grep -qF "inliers" err.txt || fail "8point: --verbose reports inliers" ;;
+option-not-read)
+  # An option the chosen method does not read is refused (exit 2, no F),
+  # naming the methods that read it; the same option with such a method
+  # is accepted.
+  "$fmsynth" --n 40 --seed 3 --sigma 0.5 > m.txt
+  run "$fmatrix" --criterion reprojection m.txt; expect_code 2; expect_no_stdout
+  expect_err "fmatrix: error: option --criterion is not read by method ransac, only by nonlinear (choose one with --method)"
+  run "$fmatrix" --method 8point --seed 4 m.txt; expect_code 2
+  expect_err "option --seed is not read by method 8point, only by lmeds and ransac"
+  run "$fmatrix" --normalization affine m.txt; expect_code 2
+  expect_err "only by 7point, 8point, 8point-fixed, rank2, nonlinear and m-estimator"
+  run "$fmatrix" --method lmeds --threshold=2 m.txt; expect_code 2; expect_err "only by ransac"
+  # The order of --method and the option does not matter.
+  run "$fmatrix" --criterion reprojection --method nonlinear m.txt; expect_code 0
+  run "$fmatrix" --method m-estimator --weight huber --inlier-sigmas 3 m.txt; expect_code 0
+  # --help says which methods read an option.
+  "$fmatrix" --help | tr '\n' ' ' | tr -s ' ' | grep -qF "Read by methods: nonlinear." ||
+    fail "--help does not list the methods of --criterion" ;;
 *)
   fail "unknown case" ;;
 esac

@@ -16,16 +16,26 @@ function test_arguments (~, ~, ~)
       'table is 100 characters long'
     % Sizes: n-by-2 means two columns, even with no rows.
     @() fm_estimate (zeros (0, 5), zeros (0, 5)), 'fmatrix:invalidInput', ...
-      'x1 must be an n-by-2 real double matrix of pixel coordinates, not a 0x5 double'
-    @() fm_estimate (x1, zeros (0, 5)), 'fmatrix:invalidInput', 'x2 must be an n-by-2 real double matrix of pixel coordinates, not a 0x5 double'
+      'x1 must be an n-by-2 real matrix of pixel coordinates (double, single or integer), not a 0x5 double'
+    @() fm_estimate (x1, zeros (0, 5)), 'fmatrix:invalidInput', 'x2 must be an n-by-2 real matrix of pixel coordinates (double, single or integer), not a 0x5 double'
     @() fm_estimate (zeros (0, 2), zeros (0, 2)), 'fmatrix:tooFewMatches', 'got 0'
     @() fm_estimate (x1(:, [1 2 1]), x2), 'fmatrix:invalidInput', 'not a 20x3 double'
-    @() fm_estimate (single (x1), x2), 'fmatrix:invalidInput', 'not a 20x2 single'
+    @() fm_estimate (x1 > 0, x2), 'fmatrix:invalidInput', 'not a 20x2 logical'
+    @() fm_estimate ({x1}, x2), 'fmatrix:invalidInput', 'not a 1x1 cell'
+    % Points as columns are refused, never transposed.
+    @() fm_estimate (x1', x2'), 'fmatrix:invalidInput', ...
+      "x1 must be an n-by-2 real matrix of pixel coordinates, one row per match, not a 2x20 double: give x1' for 2-by-n data"
+    @() fm_estimate (x1, single (x2')), 'fmatrix:invalidInput', 'not a 2x20 single'
+    % An option the method does not read.
+    @() fm_estimate (x1, x2, 'Criterion', 'reprojection'), 'fmatrix:invalidOption', ...
+      "option 'Criterion' is not read by method ransac, only by nonlinear"
+    @() fm_estimate (x1, x2, 'Method', '8point', 'Seed', 3), 'fmatrix:invalidOption', ...
+      "option 'Seed' is not read by method 8point, only by lmeds|ransac"
     @() fm_estimate (x1 + 1i, x2), 'fmatrix:invalidInput', 'not a complex 20x2 double'
     @() fm_estimate (x1, x2, zeros (20, 3, 2), zeros (20, 3)), 'fmatrix:invalidInput', ...
-      'C1 must be an n-by-3 real double matrix, not a 20x3x2 double'
+      'C1 must be an n-by-3 real matrix (double, single or integer), not a 20x3x2 double'
     @() fm_epipoles (zeros (3, 3, 2)), 'fmatrix:invalidInput', ...
-      'F must be a 3-by-3 real double matrix, not a 3x3x2 double'
+      'F must be a 3-by-3 real matrix, not a 3x3x2 double'
     @() fm_distances (eye (3), x1, x2, struct ()), 'fmatrix:invalidInput', ...
       'kind must be a string, not a 1x1 struct'
     % Types of option values: a logical is a boolean, not a count.
@@ -54,9 +64,22 @@ function test_arguments (~, ~, ~)
   end
   % What is valid stays valid: a logical or 0/1 for a boolean, any real
   % numeric class for a number.
-  A = fm_estimate (x1, x2, 'EnforceRank2', false, 'Seed', int8 (3));
-  B = fm_estimate (x1, x2, 'EnforceRank2', 0, 'Seed', 3);
+  A = fm_estimate (x1, x2, 'Method', '8point', 'EnforceRank2', false);
+  B = fm_estimate (x1, x2, 'Method', '8point', 'EnforceRank2', 0);
   assert (A, B);
+  A = fm_estimate (x1, x2, 'Seed', int8 (3));
+  B = fm_estimate (x1, x2, 'Seed', 3);
+  assert (A, B);
+  % Points of class single and integer classes are read as doubles: the
+  % same F as from the doubles they hold.
+  r1 = round (x1); r2 = round (x2);
+  F = fm_estimate (r1, r2, 'Method', '8point');
+  for cls = {'single', 'int16', 'int32', 'uint16', 'int64'}
+    G = fm_estimate (cast (r1, cls{1}), cast (r2, cls{1}), 'Method', '8point');
+    assert (isequal (F, G), 'points of class %s give another F', cls{1});
+  end
+  s1 = single (x1); s2 = single (x2);
+  assert (isequal (fm_estimate (s1, s2), fm_estimate (double (s1), double (s2))));
   printf ('test_arguments: %d bad calls refused with what was given\n', rows (cases));
 end
 

@@ -13,3 +13,7 @@ foreach(tool fmatrix fmsynth)
   target_link_libraries(${tool}_tool PRIVATE fm_cli_common fmatrix fm_warnings)
   install(TARGETS ${tool}_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+# fmatrix --batch estimates pairs on several threads.
+target_sources(fmatrix_tool PRIVATE batch.c)
+target_link_libraries(fmatrix_tool PRIVATE Threads::Threads)

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "batch.h"
 #include "cli_common.h"
 
 static const char *const prog = "fmatrix";
@@ -36,6 +37,13 @@ static void usage(FILE *out)
           "              per-match point covariances, pixels^2, one line\n"
           "              'vx1 cxy1 vy1 vx2 cxy2 vy2' per match (method\n"
           "              nonlinear: Mahalanobis distances)\n"
+          "  --batch LIST|-\n"
+          "              estimate many pairs: LIST holds one pair a line, a\n"
+          "              matches file and optionally its own estimation\n"
+          "              options; prints one JSON line per pair in the order\n"
+          "              of the list (with \"file\" and \"exit_status\", and\n"
+          "              \"error\" for a pair that failed), pairs spread over\n"
+          "              --threads cores; works under GNU parallel --pipe\n"
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
@@ -45,7 +53,7 @@ static void usage(FILE *out)
 }
 
 typedef struct run_options {
-  const char *path, *covariances, *mask;
+  const char *path, *covariances, *mask, *batch;
   int json, verbose;
   unsigned char *given; /* per estimator option: set on the command line */
 } run_options;
@@ -85,6 +93,9 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     if (got == 0)
       got = cli_value_option(prog, "mask", "a file name", argc, argv, &i,
                              &opts->mask);
+    if (got == 0)
+      got = cli_value_option(prog, "batch", "a list file or -", argc, argv,
+                             &i, &opts->batch);
     if (got != 0) {
       if (got < 0)
         return CLI_EXIT_USAGE;
@@ -111,6 +122,15 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     }
     i++;
   }
+  if (opts->batch && (opts->path || opts->mask || opts->covariances ||
+                      opts->verbose)) {
+    cli_error(prog, "--batch takes its files from the list: no FILE, "
+              "--mask, --covariances or --verbose");
+    return CLI_EXIT_USAGE;
+  }
+  /* The batch spreads its pairs over option threads, whatever the method. */
+  if (opts->batch)
+    opts->given[fm_options_find(FM_TABLE_ESTIMATOR, "threads")] = 0;
   return cli_check_options_read(prog, e, opts->given) ? -1 : CLI_EXIT_USAGE;
 }
 
@@ -452,7 +472,7 @@ static int run(fm_estimator *e, const run_options *opts)
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, NULL, NULL, 0, 0, NULL};
+  run_options opts = {NULL, NULL, NULL, NULL, 0, 0, NULL};
   int code;
   opts.given = calloc(fm_options_count(FM_TABLE_ESTIMATOR), 1);
   if (!e || !opts.given) {
@@ -462,7 +482,9 @@ int main(int argc, char **argv)
     return CLI_EXIT_FAILURE;
   }
   code = parse_args(argc, argv, e, &opts);
-  if (code < 0)
+  if (code < 0 && opts.batch)
+    code = batch_run(prog, opts.batch, e, opts.given, print_json);
+  else if (code < 0)
     code = run(e, &opts);
   fm_estimator_free(e);
   free(opts.given);

@@ -409,6 +409,58 @@ option-not-read)
   # --help says which methods read an option.
   "$fmatrix" --help | tr '\n' ' ' | tr -s ' ' | grep -qF "Read by methods: nonlinear." ||
     fail "--help does not list the methods of --criterion" ;;
+batch)
+  # One JSON line per pair in list order, the same as --json of each pair
+  # on its own (but the timing); failures on their own line; the largest
+  # exit status.
+  for k in 1 2 3 4 5; do
+    "$fmsynth" --n 60 --sigma 0.5 --outliers 0.2 --seed $k > p$k.txt
+  done
+  printf '# pairs\np1.txt\n\np2.txt --method 8point\nmissing.txt\np3.txt --method 8point --seed 2\np4.txt --threshold=1\n  p5.txt\n' > list.txt
+  run "$fmatrix" --batch list.txt --threads 2; expect_code 3
+  [ "$(wc -l < out.txt)" -eq 6 ] || fail "$(wc -l < out.txt) lines for 6 pairs"
+  untimed() { sed 's/"timing": {[^}]*}//; s/"threads": [0-9]*//'; }
+  line() { sed -n "$1p" out.txt; }
+  # --json's lines joined: indentation dropped, a space after a comma.
+  joined() { awk '{ sub(/^ +/, ""); printf "%s%s", $0, (/,$/ ? " " : "") } END { print "" }'; }
+  for spec in "1:p1.txt" "2:p2.txt --method 8point" "5:p4.txt --threshold=1" "6:p5.txt"; do
+    at=${spec%%:*} args=${spec#*:}
+    "$fmatrix" --json $args | joined | untimed > a.txt
+    line "$at" | sed 's/^{"file": "[^"]*", "exit_status": 0, /{/' | untimed > b.txt
+    cmp -s a.txt b.txt || fail "line $at differs from --json of $args: $(diff a.txt b.txt | head -3)"
+  done
+  line 3 | grep -qF '{"file": "missing.txt", "exit_status": 3, "error": "missing.txt: cannot open' || fail "line 3: $(line 3)"
+  line 4 | grep -qF '{"file": "p3.txt", "exit_status": 2, "error": "option --seed is not read by method 8point' || fail "line 4: $(line 4)"
+  # Standard input, and one thread, give the same lines.
+  untimed < out.txt > all.txt
+  "$fmatrix" --batch - < list.txt | untimed > stdin.txt
+  cmp -s all.txt stdin.txt || fail "--batch - differs from --batch FILE"
+  # A failed estimate is exit status 1, on its own line.
+  matches 5 '"1 2 3 4"' > few.txt
+  printf 'p1.txt\nfew.txt\n' > list2.txt
+  run "$fmatrix" --batch list2.txt; expect_code 1
+  sed -n 2p out.txt | grep -qF '"exit_status": 1, "error": "method' || fail "few.txt: $(sed -n 2p out.txt)"
+  # Bad command lines.
+  run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
+  run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
+  printf 'p1.txt --json\n' > list3.txt
+  run "$fmatrix" --batch list3.txt; expect_code 2
+  grep -qF "'--json' is no estimation option" out.txt || fail "--json in a line: $(cat out.txt)" ;;
+batch-parallel)
+  # GNU parallel splits a list over jobs (here local ones, as --sshlogin
+  # does over machines): the same lines, in the same order, as one run.
+  command -v parallel > /dev/null || fail "GNU parallel is not installed (apt-get install parallel)"
+  for k in 1 2 3 4 5 6 7; do
+    "$fmsynth" --n 50 --sigma 0.5 --outliers 0.2 --seed $k > p$k.txt
+  done
+  printf 'p%s.txt\n' 1 2 3 4 5 6 7 > list.txt
+  echo 'p1.txt --method 8point' >> list.txt
+  untimed() { sed 's/"timing": {[^}]*}//'; }
+  "$fmatrix" --batch list.txt | untimed > one.txt || fail "--batch failed"
+  parallel --will-cite --pipe -N 3 -k -j 3 "$fmatrix" --batch - < list.txt | untimed > par.txt ||
+    fail "parallel failed"
+  [ "$(wc -l < par.txt)" -eq 8 ] || fail "parallel gave $(wc -l < par.txt) lines"
+  cmp -s one.txt par.txt || fail "parallel --pipe differs from one --batch run" ;;
 *)
   fail "unknown case" ;;
 esac

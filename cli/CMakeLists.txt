@@ -17,3 +17,4 @@ endforeach()
 # fmatrix --batch estimates pairs on several threads.
 target_sources(fmatrix_tool PRIVATE batch.c)
 target_link_libraries(fmatrix_tool PRIVATE Threads::Threads)
+target_sources(fm_cli_common PRIVATE json_report.c)

@@ -7,11 +7,11 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "batch.h"
 #include "cli_common.h"
+#include "json_report.h"
 
 /* Pairs read ahead of the estimation, per thread: enough to keep every
  * thread busy to the end of a chunk, few enough that the matches of a
@@ -34,15 +34,7 @@ typedef struct batch_pool {
   batch_job *jobs;
   size_t count, next;
   pthread_mutex_t lock;
-  batch_json_writer write_json;
 } batch_pool;
-
-static double seconds_now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* ---- the list ----------------------------------------------------------- */
 
@@ -208,25 +200,6 @@ static void prepare_job(const char *prog, batch_job *job, char *line,
 
 /* ---- estimating (worker threads) ---------------------------------------- */
 
-/* The pretty JSON of write_json on one line: JSON strings hold no raw
- * newline, so every newline and the indentation after it go (a space
- * stays after a comma). */
-static void join_lines(char *text)
-{
-  char *in = text, *out = text;
-  while (*in) {
-    if (*in == '\n') {
-      in++;
-      in += strspn(in, " ");
-      if (out > text && out[-1] == ',')
-        *out++ = ' ';
-      continue;
-    }
-    *out++ = *in++;
-  }
-  *out = '\0';
-}
-
 /* {"file": FILE, "exit_status": CODE, then rest}: rest is the text after
  * the opening brace of an object. */
 static char *line_for(const batch_job *job, const char *rest)
@@ -265,38 +238,35 @@ static char *error_line(const batch_job *job)
   return line;
 }
 
-static char *result_line(const batch_job *job, batch_json_writer write_json,
-                         const fm_result *r, double seconds)
+static char *result_line(const batch_job *job, const fm_result *r)
 {
   char *text = NULL, *line;
   size_t size = 0;
   FILE *f = open_memstream(&text, &size);
+  int written;
   if (!f)
     return NULL;
-  write_json(f, job->e, r, seconds);
-  if (fclose(f) != 0) {
+  written = cli_json_report(f, r, 1);
+  if (fclose(f) != 0 || !written) {
     free(text);
     return NULL;
   }
-  join_lines(text);
   line = text[0] == '{' ? line_for(job, text + 1) : NULL;
   free(text);
   return line;
 }
 
-static void run_job(batch_job *job, batch_json_writer write_json)
+static void run_job(batch_job *job)
 {
   fm_result *r = NULL;
-  double start;
   fm_status status;
   if (!job->e) {
     job->line = error_line(job);
     return;
   }
-  start = seconds_now();
   status = fm_estimate(job->e, job->m.n, job->m.x1, job->m.x2, &r);
   if (status == FM_OK) {
-    job->line = result_line(job, write_json, r, seconds_now() - start);
+    job->line = result_line(job, r);
   } else {
     snprintf(job->error, sizeof job->error, "%s (%s)",
              fm_estimator_message(job->e), fm_status_string(status));
@@ -316,7 +286,7 @@ static void *worker(void *arg)
     pthread_mutex_unlock(&pool->lock);
     if (k >= pool->count)
       return NULL;
-    run_job(&pool->jobs[k], pool->write_json);
+    run_job(&pool->jobs[k]);
   }
 }
 
@@ -375,7 +345,7 @@ static int print_jobs(batch_job *jobs, size_t count)
 }
 
 int batch_run(const char *prog, const char *path, const fm_estimator *base,
-              const unsigned char *given, batch_json_writer write_json)
+              const unsigned char *given)
 {
   batch_list list;
   batch_pool pool;
@@ -386,7 +356,6 @@ int batch_run(const char *prog, const char *path, const fm_estimator *base,
     return CLI_EXIT_INPUT;
   chunk = (size_t)threads * BATCH_PAIRS_PER_THREAD;
   pool.jobs = malloc(chunk * sizeof *pool.jobs);
-  pool.write_json = write_json;
   if (!pool.jobs || pthread_mutex_init(&pool.lock, NULL) != 0) {
     free(pool.jobs);
     list_free(&list);

@@ -3,14 +3,7 @@
 #ifndef FM_CLI_BATCH_H
 #define FM_CLI_BATCH_H
 
-#include <stdio.h>
-
 #include "fmatrix.h"
-
-/* Writes the JSON object of a result (as fmatrix --json does, over as many
- * lines as it likes: the batch joins them into one). */
-typedef void (*batch_json_writer)(FILE *out, const fm_estimator *e,
-                                  const fm_result *r, double seconds);
 
 /* Reads the list at path ("-": standard input), one pair a line: a matches
  * file, then optionally estimator options (--NAME VALUE or --NAME=VALUE)
@@ -25,6 +18,6 @@ typedef void (*batch_json_writer)(FILE *out, const fm_estimator *e,
  * terminal. Returns the exit status: the largest of the pairs', 3 for an
  * unreadable list, 4 when standard output fails. */
 int batch_run(const char *prog, const char *path, const fm_estimator *base,
-              const unsigned char *given, batch_json_writer write_json);
+              const unsigned char *given);
 
 #endif /* FM_CLI_BATCH_H */

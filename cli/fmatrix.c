@@ -8,6 +8,7 @@
 
 #include "batch.h"
 #include "cli_common.h"
+#include "json_report.h"
 
 static const char *const prog = "fmatrix";
 
@@ -134,167 +135,18 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
   return cli_check_options_read(prog, e, opts->given) ? -1 : CLI_EXIT_USAGE;
 }
 
-static double seconds_now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-/* The pixel position of a homogeneous epipole, or null at infinity. */
-static void json_epipole(FILE *out, const char *name, const double e[3],
-                         int last)
-{
-  fprintf(out, "    \"%s\": {\"homogeneous\": ", name);
-  cli_json_array(out, 3, e);
-  fputs(", \"pixel\": ", out);
-  if (e[2] != 0) {
-    const double p[2] = {e[0] / e[2], e[1] / e[2]};
-    cli_json_array(out, 2, p);
-  } else {
-    fputs("null", out);
-  }
-  fprintf(out, "}%s\n", last ? "" : ",");
-}
-
 static const char *const distance_names[] = {"algebraic", "symmetric",
                                              "sampson"};
 
-static void json_residuals(FILE *out, const fm_result *r)
+/* --json and the lines of --batch: the fields of the result's report. */
+static int print_json(FILE *out, const fm_result *r, int one_line)
 {
-  size_t n = fm_result_match_count(r);
-  double *d = malloc((n ? n : 1) * sizeof *d);
-  int k;
-  fputs("  \"residuals\": {\n", out);
-  for (k = 0; k < 3; k++) {
-    double mean, rms, max;
-    fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
-    fprintf(out, "    \"%s\": {\"mean\": ", distance_names[k]);
-    cli_json_number(out, mean);
-    fputs(", \"rms\": ", out);
-    cli_json_number(out, rms);
-    fputs(", \"max\": ", out);
-    cli_json_number(out, max);
-    if (d && fm_result_get_residuals(r, (fm_distance)k, d) == FM_OK) {
-      fputs(", \"per_match\": ", out);
-      cli_json_array(out, n, d);
-    }
-    fprintf(out, "}%s\n", k < 2 ? "," : "");
+  if (!cli_json_report(out, r, one_line)) {
+    cli_error(prog, "out of memory");
+    return 0;
   }
-  fputs("  },\n", out);
-  free(d);
-}
-
-/* Method nonlinear: how the minimisation went (null fields otherwise). */
-static void json_refinement(FILE *out, const fm_result *r)
-{
-  int nonlinear = fm_result_criterion(r)[0] != '\0';
-  if (!nonlinear) {
-    fputs("  \"refinement\": null,\n", out);
-    return;
-  }
-  fprintf(out, "  \"refinement\": {\"criterion\": \"%s\", \"optimizer\": "
-          "\"%s\", \"termination\": \"%s\", \"termination_code\": %d, "
-          "\"iterations\": %d, \"evaluations\": %d, \"map_switches\": %d, "
-          "\"initial_cost\": ", fm_result_criterion(r), fm_result_optimizer(r),
-          fm_status_string(fm_result_termination(r)),
-          (int)fm_result_termination(r), fm_result_iterations(r),
-          fm_result_evaluations(r), fm_result_map_switches(r));
-  cli_json_number(out, fm_result_initial_cost(r));
-  fputs(", \"cost\": ", out);
-  cli_json_number(out, fm_result_cost(r));
-  fputs("},\n", out);
-}
-
-/* The robust methods' outputs (every match an inlier of weight 1, sigma
- * null and no samples for the other methods). */
-static void json_robust(FILE *out, const fm_result *r)
-{
-  size_t i, n = fm_result_match_count(r);
-  unsigned char *mask = malloc(n ? n : 1);
-  double *weights = malloc((n ? n : 1) * sizeof *weights);
-  fputs("  \"inliers\": ", out);
-  if (mask && fm_result_get_inliers(r, mask) == FM_OK) {
-    fputc('[', out);
-    for (i = 0; i < n; i++)
-      fprintf(out, "%s%d", i ? ", " : "", mask[i] != 0);
-    fputc(']', out);
-  } else {
-    fputs("null", out);
-  }
-  fprintf(out, ",\n  \"inlier_count\": %zu,\n  \"weights\": ",
-          fm_result_inlier_count(r));
-  if (weights && fm_result_get_weights(r, weights) == FM_OK)
-    cli_json_array(out, n, weights);
-  else
-    fputs("null", out);
-  fputs(",\n  \"sigma\": ", out);
-  cli_json_number(out, fm_result_sigma(r));
-  fprintf(out, ",\n  \"samples\": %lld,\n  \"degenerate_samples\": %lld,\n"
-          "  \"stop_reason\": ", fm_result_samples(r),
-          fm_result_degenerate_samples(r));
-  cli_json_string(out, fm_result_stop_reason(r));
-  fputs(",\n  \"warning\": ", out);
-  cli_json_string(out, fm_result_warning(r));
-  fputs(",\n", out);
-  free(mask);
-  free(weights);
-}
-
-static void json_options(FILE *out, const fm_estimator *e)
-{
-  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
-  fputs("  \"options\": {", out);
-  for (i = 0; i < count; i++) {
-    const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
-    fm_option_type type = fm_options_type(FM_TABLE_ESTIMATOR, i);
-    char value[64];
-    fm_estimator_get_string(e, name, value, sizeof value);
-    if (type == FM_OPTION_CHOICE)
-      fprintf(out, "%s\"%s\": \"%s\"", i ? ", " : "", name, value);
-    else
-      fprintf(out, "%s\"%s\": %s", i ? ", " : "", name, value);
-  }
-  fputs("},\n", out);
-}
-
-static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
-                       double seconds)
-{
-  double F[9], e1[3], e2[3];
-  long long seed = 0;
-  int k, count = fm_result_solution_count(r);
-  fm_estimator_get_int(e, "seed", &seed);
-  fm_result_get_F(r, F);
-  fm_result_get_epipoles(r, e1, e2);
-  fprintf(out, "{\n  \"version\": \"%s\",\n", fm_version_string());
-  fprintf(out, "  \"convention\": \"x2^T F x1 = 0\",\n");
-  fprintf(out, "  \"method\": \"%s\",\n", fm_result_method(r));
-  fprintf(out, "  \"normalization\": \"%s\",\n", fm_result_normalization(r));
-  fprintf(out, "  \"seed\": %lld,\n", seed);
-  fprintf(out, "  \"n\": %zu,\n", fm_result_match_count(r));
-  fputs("  \"F\": ", out);
-  cli_json_matrix3(out, F);
-  fputs(",\n  \"solutions\": [", out);
-  for (k = 0; k < count; k++) {
-    double S[9];
-    fm_result_get_solution(r, k, S);
-    fputs(k ? ", " : "", out);
-    cli_json_matrix3(out, S);
-  }
-  fputs("],\n  \"epipoles\": {\n", out);
-  json_epipole(out, "image1", e1, 0);
-  json_epipole(out, "image2", e2, 1);
-  fputs("  },\n  \"condition_number\": ", out);
-  cli_json_number(out, fm_result_condition_number(r));
-  fputs(",\n", out);
-  json_refinement(out, r);
-  json_residuals(out, r);
-  json_robust(out, r);
-  json_options(out, e);
-  fputs("  \"timing\": {\"estimate_seconds\": ", out);
-  cli_json_number(out, seconds);
-  fputs("}\n}\n", out);
+  fputc('\n', out);
+  return 1;
 }
 
 static void print_summary(FILE *out, const fm_result *r)
@@ -420,7 +272,6 @@ static int run(fm_estimator *e, const run_options *opts)
   cli_matches m;
   fm_result *r = NULL;
   fm_status status;
-  double start;
   int code;
   if (!cli_read_matches(prog, opts->path, &m))
     return CLI_EXIT_INPUT;
@@ -431,7 +282,6 @@ static int run(fm_estimator *e, const run_options *opts)
     cli_matches_free(&m);
     return CLI_EXIT_INPUT;
   }
-  start = seconds_now();
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts->path ? opts->path : "<stdin>",
@@ -443,9 +293,11 @@ static int run(fm_estimator *e, const run_options *opts)
      * estimates do, so that a pipeline never takes F without its mask. */
     code = CLI_EXIT_OUTPUT;
   } else {
-    double seconds = seconds_now() - start, F[9];
+    double F[9];
+    code = CLI_EXIT_OK;
     if (opts->json) {
-      print_json(stdout, e, r, seconds);
+      if (!print_json(stdout, r, 0))
+        code = CLI_EXIT_FAILURE;
     } else {
       fm_result_get_F(r, F);
       cli_print_matrix3(stdout, F);
@@ -460,7 +312,6 @@ static int run(fm_estimator *e, const run_options *opts)
               "evaluations; F may not be the minimum (raise "
               "--max-evaluations)\n", opts->path ? opts->path : "<stdin>",
               fm_status_string(FM_STOP_MAXEVAL), fm_result_evaluations(r));
-    code = CLI_EXIT_OK;
   }
   fm_result_free(r);
   free(cov1);
@@ -483,7 +334,7 @@ int main(int argc, char **argv)
   }
   code = parse_args(argc, argv, e, &opts);
   if (code < 0 && opts.batch)
-    code = batch_run(prog, opts.batch, e, opts.given, print_json);
+    code = batch_run(prog, opts.batch, e, opts.given);
   else if (code < 0)
     code = run(e, &opts);
   fm_estimator_free(e);

@@ -355,6 +355,7 @@ static fm_result *new_result(const fm_estimator *self, size_t n,
     memcpy(r->x2, x2, bytes);
   }
   r->n = n;
+  memcpy(r->options, self->options, sizeof r->options);
   r->method = (int)self->options[FMI_EST_METHOD].integer;
   r->linear = r->method == FMI_METHOD_NONLINEAR
                   ? initial_methods[self->options[FMI_EST_INITIAL].integer]
@@ -491,6 +492,7 @@ fm_status fm_estimate_weighted(fm_estimator *self, size_t n, const double *x1,
    * the message goes to the calling thread. */
   fm_estimator run;
   fm_status status;
+  double start = fmi_seconds_now();
   if (result)
     *result = NULL;
   if (!self)
@@ -498,6 +500,8 @@ fm_status fm_estimate_weighted(fm_estimator *self, size_t n, const double *x1,
   memcpy(run.options, self->options, sizeof run.options);
   run.message[0] = '\0';
   status = estimate(&run, n, x1, x2, cov1, cov2, result);
+  if (status == FM_OK)
+    (*result)->seconds = fmi_seconds_now() - start;
   fmi_estimate_message_keep(self, run.message);
   return status;
 }

@@ -192,7 +192,13 @@ struct fm_result {
   long long samples, degenerate_samples;
   char stop_reason[64];
   char warning[FMI_MESSAGE_SIZE];
+  /* The options of the estimate, and its wall-clock time (fm_report.h). */
+  fmi_option_value options[FMI_EST_COUNT];
+  double seconds;
 };
+
+/* A monotonic clock, in seconds (NaN without one; report.c). */
+double fmi_seconds_now(void);
 
 /* The six option setters and getters of an object type that has members
  * `options` (fmi_option_value[]) and `message` (char[FMI_MESSAGE_SIZE]),

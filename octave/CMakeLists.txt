@@ -71,7 +71,8 @@ if(FM_BUILD_TESTS)
       COMMAND ${octave_run} "${octave_setup} [n, m] = test('${name}', 'quiet', stdout); printf('%s: %d of %d passed\\n', '${name}', n, m); exit(n != m || m == 0);")
   endforeach()
   # Script tests in tests/octave.
-  foreach(t test_agrees_with_c test_arguments test_help test_plot_png)
+  foreach(t test_agrees_with_c test_arguments test_help test_plot_png
+            test_info_json)
     add_test(NAME octave_${t}
       COMMAND ${octave_run} "${octave_setup} addpath('${PROJECT_SOURCE_DIR}/tests/octave'); ${t}('$<TARGET_FILE_DIR:fmatrix_tool>', '${PROJECT_SOURCE_DIR}', '${FM_TEST_DATA}');"
       WORKING_DIRECTORY ${out})

@@ -25,22 +25,27 @@
 %
 %   inliers is an n-by-1 logical, as the second output of MATLAB's
 %   estimateFundamentalMatrix: true for the matches the final F counts as
-%   inliers (all of them for the non-robust methods). info holds what
-%   `fmatrix --json` prints but the inliers: method, normalization, seed,
-%   n, solutions (3-by-3-by-k: every solution the method found; the
-%   7-point method gives 1 to 3, solutions(:,:,1) is F), epipoles (.image1,
-%   .image2: homogeneous unit 3-vectors), condition_number (kappa =
-%   lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), refinement (method
-%   nonlinear: criterion, optimizer, termination, iterations, evaluations,
-%   map_switches, initial_cost, cost; [] otherwise), residuals (.algebraic,
-%   .symmetric, .sampson, each with .mean, .rms, .max and .per_match,
-%   pixels but for the algebraic one), and from the robust methods
-%   inlier_count, weights (n-by-1: 0 or 1 for lmeds and ransac, w(r/sigma)
-%   for m-estimator, 1 for the others), sigma (the inliers' noise level,
+%   inliers (all of them for the non-robust methods). info holds exactly
+%   the fields `fmatrix --json` prints, with the same names (JSON's null is
+%   [] here, its non-finite numbers NaN; arrays are columns): version,
+%   convention ('x2^T F x1 = 0'), method, normalization, seed, n, F,
+%   solutions (3-by-3-by-k: every solution the method found; the 7-point
+%   method gives 1 to 3, solutions(:,:,1) is F), epipoles (.image1,
+%   .image2, each with .homogeneous, a unit 3-vector, and .pixel, its pixel
+%   position or [] at infinity), condition_number (kappa =
+%   lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), refinement (criterion,
+%   optimizer, termination, termination_code, iterations, evaluations,
+%   map_switches, initial_cost, cost; [] for the linear methods), residuals
+%   (.algebraic, .symmetric, .sampson, each with .mean, .rms, .max and
+%   .per_match, pixels but for the algebraic one), inliers, inlier_count,
+%   weights (n-by-1: 0 or 1 for lmeds and ransac, w(r/sigma) for
+%   m-estimator, 1 for the others), sigma (the inliers' noise level,
 %   pixels; NaN for non-robust methods), samples and degenerate_samples
 %   (subsamples drawn, and those rejected as degenerate), stop_reason (why
 %   the sampling stopped, '' without sampling), warning ('' or why F may be
-%   wrong although it was computed), and options.
+%   wrong although it was computed), options (every option as the
+%   estimate read it, '-' written '_': enforce_rank2) and timing
+%   (.estimate_seconds).
 %
 % OPTIONS
 %   Names are those of libfm's options table (fm_options), matched ignoring
@@ -189,8 +194,8 @@ end
 %! assert (info.n, 40);
 %! assert (size (info.residuals.sampson.per_match), [40 1]);
 %! assert (info.residuals.symmetric.max < 1e-8);
-%! assert (norm (Ft * info.epipoles.image1) < 1e-12);
-%! assert (norm (Ft' * info.epipoles.image2) < 1e-12);
+%! assert (norm (Ft * info.epipoles.image1.homogeneous) < 1e-12);
+%! assert (norm (Ft' * info.epipoles.image2.homogeneous) < 1e-12);
 
 %!test
 %! % Option spellings: table names and MATLAB-style names.

@@ -1,74 +1,9 @@
 /* [F, inliers, info] = fm_estimate (x1, x2, name, value, ...)
  * [F, inliers, info] = fm_estimate (x1, x2, C1, C2, name, value, ...) */
-#include <stdio.h>
 
 #include "fm_mex.h"
 
 static const char *const fn = "fm_estimate";
-
-static mxArray *stats_struct(const fm_result *r, fm_distance d)
-{
-  static const char *fields[] = {"mean", "rms", "max", "per_match"};
-  mxArray *s = mxCreateStructMatrix(1, 1, 4, fields);
-  size_t n = fm_result_match_count(r);
-  double mean, rms, max;
-  mxArray *per = mxCreateDoubleMatrix(n, 1, mxREAL);
-  fm_result_residual_stats(r, d, &mean, &rms, &max);
-  fm_result_get_residuals(r, d, mxGetPr(per));
-  mxSetField(s, 0, "mean", mxCreateDoubleScalar(mean));
-  mxSetField(s, 0, "rms", mxCreateDoubleScalar(rms));
-  mxSetField(s, 0, "max", mxCreateDoubleScalar(max));
-  mxSetField(s, 0, "per_match", per);
-  return s;
-}
-
-/* Method nonlinear: how the minimisation went; [] for linear methods. */
-static mxArray *refinement_struct(const fm_result *r)
-{
-  static const char *fields[] = {"criterion", "optimizer", "termination",
-                                 "termination_code", "iterations",
-                                 "evaluations", "map_switches",
-                                 "initial_cost", "cost"};
-  mxArray *s;
-  if (!fm_result_criterion(r)[0])
-    return mxCreateDoubleMatrix(0, 0, mxREAL);
-  s = mxCreateStructMatrix(1, 1, 9, fields);
-  mxSetField(s, 0, "criterion", mxCreateString(fm_result_criterion(r)));
-  mxSetField(s, 0, "optimizer", mxCreateString(fm_result_optimizer(r)));
-  mxSetField(s, 0, "termination",
-             mxCreateString(fm_status_string(fm_result_termination(r))));
-  mxSetField(s, 0, "termination_code",
-             mxCreateDoubleScalar(fm_result_termination(r)));
-  mxSetField(s, 0, "iterations", mxCreateDoubleScalar(fm_result_iterations(r)));
-  mxSetField(s, 0, "evaluations",
-             mxCreateDoubleScalar(fm_result_evaluations(r)));
-  mxSetField(s, 0, "map_switches",
-             mxCreateDoubleScalar(fm_result_map_switches(r)));
-  mxSetField(s, 0, "initial_cost",
-             mxCreateDoubleScalar(fm_result_initial_cost(r)));
-  mxSetField(s, 0, "cost", mxCreateDoubleScalar(fm_result_cost(r)));
-  return s;
-}
-
-/* 3 x 3 x k array of the solutions. */
-static mxArray *solutions_array(const fm_result *r)
-{
-  mwSize dims[3] = {3, 3, 0};
-  mxArray *a;
-  double *out;
-  int k, i, j, count = fm_result_solution_count(r);
-  dims[2] = (mwSize)count;
-  a = mxCreateNumericArray(3, dims, mxDOUBLE_CLASS, mxREAL);
-  out = mxGetPr(a);
-  for (k = 0; k < count; k++) {
-    double F[9];
-    fm_result_get_solution(r, k, F);
-    for (i = 0; i < 3; i++)
-      for (j = 0; j < 3; j++)
-        out[9 * k + i + 3 * j] = F[3 * i + j];
-  }
-  return a;
-}
 
 /* n x 1 logical: the inliers of the final F (every match for the
  * non-robust methods). */
@@ -85,97 +20,95 @@ static mxArray *inliers_array(const fm_result *r)
   return a;
 }
 
-/* The robust methods' outputs, as in `fmatrix --json`. */
-static void set_robust_fields(mxArray *info, const fm_result *r)
+/* info: the fields of the result's report, as `fmatrix --json` writes
+ * them, with the same names: objects as structs, vectors as columns, flags
+ * as logical columns, F as 3 x 3, the solutions as 3 x 3 x k, null as [],
+ * non-finite numbers as NaN or Inf. */
+#define INFO_MAX_DEPTH 16
+
+typedef struct info_builder {
+  mxArray *stack[INFO_MAX_DEPTH]; /* the structs open, the report first */
+  int depth;
+} info_builder;
+
+/* a 3 x 3 x count array of row-major 3 x 3 matrices */
+static mxArray *matrices_array(size_t count, const double *values)
 {
-  mxArray *weights = mxCreateDoubleMatrix(fm_result_match_count(r), 1,
-                                          mxREAL);
-  fm_result_get_weights(r, mxGetPr(weights));
-  mxSetField(info, 0, "inlier_count",
-             mxCreateDoubleScalar((double)fm_result_inlier_count(r)));
-  mxSetField(info, 0, "weights", weights);
-  mxSetField(info, 0, "sigma", mxCreateDoubleScalar(fm_result_sigma(r)));
-  mxSetField(info, 0, "samples",
-             mxCreateDoubleScalar((double)fm_result_samples(r)));
-  mxSetField(info, 0, "degenerate_samples",
-             mxCreateDoubleScalar((double)fm_result_degenerate_samples(r)));
-  mxSetField(info, 0, "stop_reason",
-             mxCreateString(fm_result_stop_reason(r)));
-  mxSetField(info, 0, "warning", mxCreateString(fm_result_warning(r)));
+  mwSize dims[3] = {3, 3, 0};
+  mxArray *a;
+  double *out;
+  size_t k, i, j;
+  dims[2] = (mwSize)count;
+  a = mxCreateNumericArray(3, dims, mxDOUBLE_CLASS, mxREAL);
+  out = mxGetPr(a);
+  for (k = 0; k < count; k++)
+    for (i = 0; i < 3; i++)
+      for (j = 0; j < 3; j++)
+        out[9 * k + i + 3 * j] = values[9 * k + 3 * i + j];
+  return a;
 }
 
-/* The same fields as `fmatrix --json` (the inliers are the second
- * output). */
-static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
+static mxArray *flags_array(size_t n, const double *values)
 {
-  static const char *fields[] = {"method", "normalization", "seed", "n",
-                                 "solutions", "epipoles", "condition_number",
-                                 "refinement", "residuals", "inlier_count",
-                                 "weights", "sigma", "samples",
-                                 "degenerate_samples", "stop_reason",
-                                 "warning", "options"};
-  static const char *epipole_fields[] = {"image1", "image2"};
-  static const char *residual_fields[] = {"algebraic", "symmetric",
-                                          "sampson"};
-  mxArray *info = mxCreateStructMatrix(
-      1, 1, (int)(sizeof fields / sizeof *fields), fields);
-  mxArray *ep = mxCreateStructMatrix(1, 1, 2, epipole_fields);
-  mxArray *res = mxCreateStructMatrix(1, 1, 3, residual_fields);
-  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
-  const char **names = mxMalloc(count * sizeof *names);
-  mxArray *opts;
-  double e1[3], e2[3];
-  long long seed = 0;
-  for (i = 0; i < count; i++)
-    names[i] = fm_options_name(FM_TABLE_ESTIMATOR, i);
-  fm_estimator_get_int(e, "seed", &seed);
-  fm_result_get_epipoles(r, e1, e2);
-  mxSetField(ep, 0, "image1", fmx_create_column(e1, 3));
-  mxSetField(ep, 0, "image2", fmx_create_column(e2, 3));
-  mxSetField(res, 0, "algebraic", stats_struct(r, FM_DISTANCE_ALGEBRAIC));
-  mxSetField(res, 0, "symmetric", stats_struct(r, FM_DISTANCE_SYMMETRIC));
-  mxSetField(res, 0, "sampson", stats_struct(r, FM_DISTANCE_SAMPSON));
-  /* Options by their table names; '-' is not allowed in a field name. */
-  opts = mxCreateStructMatrix(1, 1, 0, NULL);
-  for (i = 0; i < count; i++) {
-    char field[64], value[64], *p;
-    long long flag = 0;
-    double number = 0;
-    int k;
-    snprintf(field, sizeof field, "%s", names[i]);
-    for (p = field; *p; p++)
-      if (*p == '-')
-        *p = '_';
-    k = mxAddField(opts, field);
-    switch (fm_options_type(FM_TABLE_ESTIMATOR, i)) {
-    case FM_OPTION_CHOICE:
-      fm_estimator_get_string(e, names[i], value, sizeof value);
-      mxSetFieldByNumber(opts, 0, k, mxCreateString(value));
-      break;
-    case FM_OPTION_BOOL:
-      fm_estimator_get_int(e, names[i], &flag);
-      mxSetFieldByNumber(opts, 0, k, mxCreateLogicalScalar(flag != 0));
-      break;
-    default:
-      fm_estimator_get_double(e, names[i], &number);
-      mxSetFieldByNumber(opts, 0, k, mxCreateDoubleScalar(number));
-      break;
-    }
+  mxArray *a = mxCreateLogicalMatrix(n, 1);
+  mxLogical *out = mxGetLogicals(a);
+  size_t i;
+  for (i = 0; i < n; i++)
+    out[i] = values[i] != 0;
+  return a;
+}
+
+static mxArray *item_value(const fm_report_item *item)
+{
+  switch (item->kind) {
+  case FM_REPORT_STRING: return mxCreateString(item->text);
+  case FM_REPORT_BOOL: return mxCreateLogicalScalar(item->integer != 0);
+  case FM_REPORT_INTEGER: return mxCreateDoubleScalar((double)item->integer);
+  case FM_REPORT_NUMBER: return mxCreateDoubleScalar(item->values[0]);
+  case FM_REPORT_VECTOR: return fmx_create_column(item->values, item->count);
+  case FM_REPORT_FLAGS: return flags_array(item->count, item->values);
+  case FM_REPORT_MATRIX: return fmx_create_matrix(item->values, 3, 3);
+  case FM_REPORT_MATRICES: return matrices_array(item->count, item->values);
+  default: return mxCreateDoubleMatrix(0, 0, mxREAL);
   }
-  mxSetField(info, 0, "method", mxCreateString(fm_result_method(r)));
-  mxSetField(info, 0, "normalization",
-             mxCreateString(fm_result_normalization(r)));
-  mxSetField(info, 0, "seed", mxCreateDoubleScalar((double)seed));
-  mxSetField(info, 0, "n", mxCreateDoubleScalar((double)fm_result_match_count(r)));
-  mxSetField(info, 0, "solutions", solutions_array(r));
-  mxSetField(info, 0, "epipoles", ep);
-  mxSetField(info, 0, "condition_number",
-             mxCreateDoubleScalar(fm_result_condition_number(r)));
-  mxSetField(info, 0, "refinement", refinement_struct(r));
-  mxSetField(info, 0, "residuals", res);
-  set_robust_fields(info, r);
-  mxSetField(info, 0, "options", opts);
-  return info;
+}
+
+static void add_field(info_builder *b, const char *name, mxArray *value)
+{
+  mxArray *parent = b->stack[b->depth - 1];
+  int k = mxAddField(parent, name);
+  mxSetFieldByNumber(parent, 0, k, value);
+}
+
+static void info_visit(void *context, const fm_report_item *item)
+{
+  info_builder *b = context;
+  mxArray *s;
+  switch (item->kind) {
+  case FM_REPORT_BEGIN:
+    s = mxCreateStructMatrix(1, 1, 0, NULL);
+    if (b->depth > 0)
+      add_field(b, item->name, s);
+    if (b->depth < INFO_MAX_DEPTH)
+      b->stack[b->depth++] = s;
+    return;
+  case FM_REPORT_END:
+    if (b->depth > 1)
+      b->depth--;
+    return;
+  default:
+    add_field(b, item->name, item_value(item));
+  }
+}
+
+/* The report of r as a struct; NULL when out of memory. */
+static mxArray *info_struct(const fm_result *r)
+{
+  info_builder b;
+  b.depth = 0;
+  if (fm_result_report(r, info_visit, &b) != FM_OK || b.depth == 0)
+    return NULL;
+  return b.stack[0];
 }
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
@@ -230,8 +163,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
   plhs[0] = fmx_create_matrix(F, 3, 3);
   if (nlhs > 1)
     plhs[1] = inliers_array(r);
-  if (nlhs > 2)
-    plhs[2] = info_struct(e, r);
+  if (nlhs > 2 && !(plhs[2] = info_struct(r))) {
+    fm_result_free(r);
+    fm_estimator_free(e);
+    fmx_fail("outOfMemory", "out of memory");
+  }
   fm_result_free(r);
   fm_estimator_free(e);
 }

@@ -142,7 +142,7 @@ json)
   for key in '"F": [[' '"solutions": [' '"epipoles"' '"image1"' '"pixel"' \
              '"condition_number"' '"symmetric": {"mean"' '"sampson"' \
              '"per_match"' '"method": "7point"' '"seed": 0' '"n": 60' \
-             '"estimate_seconds"' '"rank-tolerance": 1e-10'; do
+             '"estimate_seconds"' '"rank_tolerance": 1e-10'; do
     grep -qF -- "$key" out.txt || fail "JSON lacks $key"
   done
   # Balanced brackets and no bare nan/inf.
@@ -228,7 +228,7 @@ locale)
   LC_ALL=de_DE.UTF-8 "$fmatrix" --json --method nonlinear m.txt > b.json || fail "run failed"
   sed '/estimate_seconds/d' a.json > a2.json; sed '/estimate_seconds/d' b.json > b2.json
   cmp -s a2.json b2.json || fail "fmatrix output depends on the locale"
-  grep -qF '"map-switch-ratio": 0.5' b.json || fail "options written with the locale's point" ;;
+  grep -qF '"map_switch_ratio": 0.5' b.json || fail "options written with the locale's point" ;;
 missing-file)
   run "$fmatrix" no-such-file.txt
   expect_code 3; expect_err "fmatrix: error: no-such-file.txt: cannot open" ;;

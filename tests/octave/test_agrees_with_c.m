@@ -23,8 +23,8 @@ function test_agrees_with_c (bin, src, ~)
   kappa = json_numbers (j, '"condition_number": ([^,\n]+)');
   assert (isequal (info.condition_number, kappa) ...
           || (isinf (info.condition_number) && isempty (kappa)));
-  assert (isequal (info.epipoles.image1, json_numbers (j, '"image1": {"homogeneous": \[([^\]]+)\]')));
-  assert (isequal (info.epipoles.image2, json_numbers (j, '"image2": {"homogeneous": \[([^\]]+)\]')));
+  assert (isequal (info.epipoles.image1.homogeneous, json_numbers (j, '"image1": {"homogeneous": \[([^\]]+)\]')));
+  assert (isequal (info.epipoles.image2.homogeneous, json_numbers (j, '"image2": {"homogeneous": \[([^\]]+)\]')));
   for d = {'algebraic', 'symmetric', 'sampson'}
     a = info.residuals.(d{1});
     b = json_numbers (j, ['"' d{1} '": {"mean": ([^,]+), "rms": ([^,]+), "max": ([^,]+), "per_match": \[([^\]]*)\]']);

@@ -1,0 +1,217 @@
+/* The report of a result: its fields, in one list that every front end
+ * writes (fmatrix --json, Octave's info), and the clock that times
+ * fm_estimate. */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "internal.h"
+
+double fmi_seconds_now(void)
+{
+  struct timespec t;
+  if (clock_gettime(CLOCK_MONOTONIC, &t) != 0)
+    return NAN;
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The visitor, and room for per-match values (n doubles). */
+typedef struct report {
+  fm_report_visitor visit;
+  void *context;
+  double *buffer;
+} report;
+
+static void emit(const report *rep, fm_report_kind kind, const char *name,
+                 const char *text, long long integer, size_t count,
+                 const double *values)
+{
+  fm_report_item item;
+  item.kind = kind;
+  item.name = name;
+  item.text = text;
+  item.integer = integer;
+  item.count = count;
+  item.values = values;
+  rep->visit(rep->context, &item);
+}
+
+static void begin(const report *rep, const char *name)
+{
+  emit(rep, FM_REPORT_BEGIN, name, NULL, 0, 0, NULL);
+}
+
+static void end(const report *rep)
+{
+  emit(rep, FM_REPORT_END, NULL, NULL, 0, 0, NULL);
+}
+
+static void string(const report *rep, const char *name, const char *text)
+{
+  emit(rep, FM_REPORT_STRING, name, text, 0, 0, NULL);
+}
+
+static void integer(const report *rep, const char *name, long long value)
+{
+  emit(rep, FM_REPORT_INTEGER, name, NULL, value, 0, NULL);
+}
+
+static void number(const report *rep, const char *name, double value)
+{
+  emit(rep, FM_REPORT_NUMBER, name, NULL, 0, 1, &value);
+}
+
+static void vector(const report *rep, fm_report_kind kind, const char *name,
+                   size_t count, const double *values)
+{
+  emit(rep, kind, name, NULL, 0, count, values);
+}
+
+/* A homogeneous epipole and its pixel position (none at infinity). */
+static void epipole(const report *rep, const char *name, const double e[3])
+{
+  begin(rep, name);
+  vector(rep, FM_REPORT_VECTOR, "homogeneous", 3, e);
+  if (e[2] != 0) {
+    const double p[2] = {e[0] / e[2], e[1] / e[2]};
+    vector(rep, FM_REPORT_VECTOR, "pixel", 2, p);
+  } else {
+    emit(rep, FM_REPORT_NULL, "pixel", NULL, 0, 0, NULL);
+  }
+  end(rep);
+}
+
+/* How the minimisation went (method nonlinear, and the final refinement
+ * of lmeds and ransac). */
+static void refinement(const report *rep, const fm_result *r)
+{
+  if (!fm_result_criterion(r)[0]) {
+    emit(rep, FM_REPORT_NULL, "refinement", NULL, 0, 0, NULL);
+    return;
+  }
+  begin(rep, "refinement");
+  string(rep, "criterion", fm_result_criterion(r));
+  string(rep, "optimizer", fm_result_optimizer(r));
+  string(rep, "termination", fm_status_string(fm_result_termination(r)));
+  integer(rep, "termination_code", (long long)fm_result_termination(r));
+  integer(rep, "iterations", fm_result_iterations(r));
+  integer(rep, "evaluations", fm_result_evaluations(r));
+  integer(rep, "map_switches", fm_result_map_switches(r));
+  number(rep, "initial_cost", fm_result_initial_cost(r));
+  number(rep, "cost", fm_result_cost(r));
+  end(rep);
+}
+
+static void residuals(const report *rep, const fm_result *r)
+{
+  static const char *const names[] = {"algebraic", "symmetric", "sampson"};
+  int k;
+  begin(rep, "residuals");
+  for (k = 0; k < 3; k++) {
+    double mean, rms, max;
+    fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
+    fm_result_get_residuals(r, (fm_distance)k, rep->buffer);
+    begin(rep, names[k]);
+    number(rep, "mean", mean);
+    number(rep, "rms", rms);
+    number(rep, "max", max);
+    vector(rep, FM_REPORT_VECTOR, "per_match", r->n, rep->buffer);
+    end(rep);
+  }
+  end(rep);
+}
+
+/* The robust methods' outputs (every match an inlier of weight 1 for the
+ * others). */
+static void robust(const report *rep, const fm_result *r)
+{
+  size_t i;
+  for (i = 0; i < r->n; i++)
+    rep->buffer[i] = r->inliers ? r->inliers[i] != 0 : 1;
+  vector(rep, FM_REPORT_FLAGS, "inliers", r->n, rep->buffer);
+  integer(rep, "inlier_count", (long long)fm_result_inlier_count(r));
+  fm_result_get_weights(r, rep->buffer);
+  vector(rep, FM_REPORT_VECTOR, "weights", r->n, rep->buffer);
+  number(rep, "sigma", r->sigma);
+  integer(rep, "samples", r->samples);
+  integer(rep, "degenerate_samples", r->degenerate_samples);
+  string(rep, "stop_reason", r->stop_reason);
+  string(rep, "warning", r->warning);
+}
+
+/* Every option as the estimate read it, named with '_' for '-'. */
+static void options(const report *rep, const fm_result *r)
+{
+  size_t count, i;
+  const fmi_option_def *defs = fmi_options_table(FM_TABLE_ESTIMATOR, &count);
+  begin(rep, "options");
+  for (i = 0; i < count; i++) {
+    const fmi_option_value *v = &r->options[i];
+    char name[64], choice[64], *p;
+    snprintf(name, sizeof name, "%s", defs[i].name);
+    for (p = name; *p; p++)
+      if (*p == '-')
+        *p = '_';
+    switch (defs[i].type) {
+    case FM_OPTION_CHOICE:
+      string(rep, name, fmi_option_choice_name(&defs[i], v->integer, choice,
+                                               sizeof choice));
+      break;
+    case FM_OPTION_BOOL:
+      emit(rep, FM_REPORT_BOOL, name, NULL, v->integer != 0, 0, NULL);
+      break;
+    case FM_OPTION_INT:
+      integer(rep, name, v->integer);
+      break;
+    case FM_OPTION_DOUBLE:
+      number(rep, name, v->real);
+      break;
+    }
+  }
+  end(rep);
+}
+
+/* The fields, in the order of the report: the one list to extend. */
+static void fields(const report *rep, const fm_result *r)
+{
+  begin(rep, NULL);
+  string(rep, "version", fm_version_string());
+  string(rep, "convention", "x2^T F x1 = 0");
+  string(rep, "method", r->method_name);
+  string(rep, "normalization", r->normalization_name);
+  integer(rep, "seed", r->options[FMI_EST_SEED].integer);
+  integer(rep, "n", (long long)r->n);
+  vector(rep, FM_REPORT_MATRIX, "F", 1, r->F[0]);
+  vector(rep, FM_REPORT_MATRICES, "solutions", (size_t)r->count, r->F[0]);
+  begin(rep, "epipoles");
+  epipole(rep, "image1", r->e1);
+  epipole(rep, "image2", r->e2);
+  end(rep);
+  number(rep, "condition_number", r->kappa);
+  refinement(rep, r);
+  residuals(rep, r);
+  robust(rep, r);
+  options(rep, r);
+  begin(rep, "timing");
+  number(rep, "estimate_seconds", r->seconds);
+  end(rep);
+  end(rep);
+}
+
+fm_status fm_result_report(const fm_result *result, fm_report_visitor visit,
+                           void *context)
+{
+  report rep;
+  if (!result || !visit)
+    return FM_EINVAL;
+  rep.visit = visit;
+  rep.context = context;
+  rep.buffer = malloc((result->n ? result->n : 1) * sizeof *rep.buffer);
+  if (!rep.buffer)
+    return FM_ENOMEM;
+  fields(&rep, result);
+  free(rep.buffer);
+  return FM_OK;
+}

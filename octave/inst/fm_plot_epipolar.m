@@ -14,6 +14,13 @@
 %   fm_estimate), inliers are drawn in green and outliers in red; without
 %   it every match is drawn as an inlier. h holds the two axes.
 %
+%   The figure is sized so that each panel shows its image at least at
+%   its own pixel size (scaled down to 1600 pixels wide at most), one image
+%   per panel: printed at print's default 150 dpi, the PNG of two 640 x 480
+%   images is about 1306 x 533 pixels, so that a line can be checked
+%   against its point. Headless printing (figure 'visible' 'off') keeps
+%   that size.
+%
 % OPTIONS
 %   None.
 %
@@ -44,12 +51,33 @@ function h = fm_plot_epipolar (I1, I2, x1, x2, F, inlier)
            'fm_plot_epipolar: x1 and x2 must be n-by-2 and inlier n-by-1');
   end
   inlier = logical (inlier(:));
+  size_figure (gcf (), I1, I2);
   h(1) = subplot (1, 2, 1);
   draw_view (I1, x1, fm_epipolar_lines (F, x2, 2), inlier);
   title ('image 1: x1 and lines F^T x2');
   h(2) = subplot (1, 2, 2);
   draw_view (I2, x2, fm_epipolar_lines (F, x1, 1), inlier);
   title ('image 2: x2 and lines F x1');
+  % The panels side by side over the whole figure, room left for titles.
+  set (h(1), 'position', [0.005 0.01 0.49 0.91]);
+  set (h(2), 'position', [0.505 0.01 0.49 0.91]);
+end
+
+% Panels of the larger image's size up to a cap, 150 pixels per inch on
+% paper (print's default resolution) and on screen.
+function size_figure (f, I1, I2)
+  dpi = 150;
+  cap = 1600;
+  w = max (columns (I1), columns (I2));
+  ht = max (rows (I1), rows (I2));
+  scale = min (1, cap / w);
+  % each panel 0.49 of the width and 0.91 of the height of the figure
+  W = ceil (2 * scale * w / 0.98);
+  H = ceil (scale * ht / 0.91);
+  set (f, 'paperunits', 'inches', 'papersize', [W H] / dpi, ...
+       'paperposition', [0 0 W H] / dpi, 'units', 'pixels');
+  p = get (f, 'position');
+  set (f, 'position', [p(1) p(2) W H]);
 end
 
 function draw_view (I, x, lines, inlier)
@@ -129,6 +157,22 @@ end
 %!   c = cell2mat (get (kids, 'color'));
 %!   assert (sum (c(:,1) > 0.5 & c(:,2) < 0.5), 2);   % red
 %!   assert (sum (c(:,2) > 0.5 & c(:,1) < 0.5), 4);   % green
+%! unwind_protect_cleanup
+%!   close (f);
+%! end_unwind_protect
+
+%!test
+%! % The figure gives each image at least its pixel size, up to 1600 wide.
+%! [x1, x2, F] = fm_synth ('N', 6, 'Seed', 1);
+%! f = figure ('visible', 'off');
+%! unwind_protect
+%!   fm_plot_epipolar (zeros (480, 640), zeros (480, 640), x1, x2, F);
+%!   pp = get (f, 'paperposition') * 150;   % pixels at print's 150 dpi
+%!   assert (pp(3) >= 2 * 640 && pp(3) < 2 * 640 * 1.05);
+%!   assert (pp(4) >= 480 && pp(4) < 480 * 1.15);
+%!   fm_plot_epipolar (zeros (3000, 4000), zeros (3000, 4000), x1, x2, F);
+%!   pp = get (f, 'paperposition') * 150;
+%!   assert (pp(3) >= 2 * 1600 && pp(3) < 2 * 1600 * 1.05);
 %! unwind_protect_cleanup
 %!   close (f);
 %! end_unwind_protect

@@ -149,6 +149,32 @@ static int print_json(FILE *out, const fm_result *r, int one_line)
   return 1;
 }
 
+/* Mean, RMS and maximum of a distance over the inliers of r only (those
+ * of the robust methods' outliers would hide how well F fits). */
+static void print_inlier_residuals(FILE *out, const fm_result *r,
+                                   fm_distance distance)
+{
+  size_t i, k = 0, n = fm_result_match_count(r);
+  double *d = malloc((n ? n : 1) * sizeof *d), sum = 0, sum2 = 0, max = 0;
+  unsigned char *mask = malloc(n ? n : 1);
+  if (d && mask && fm_result_get_residuals(r, distance, d) == FM_OK &&
+      fm_result_get_inliers(r, mask) == FM_OK) {
+    for (i = 0; i < n; i++)
+      if (mask[i]) {
+        sum += d[i];
+        sum2 += d[i] * d[i];
+        max = d[i] > max ? d[i] : max;
+        k++;
+      }
+    if (k > 0)
+      fprintf(out, "fmatrix: %s distance of the inliers (px): mean %.6g, "
+              "rms %.6g, max %.6g\n", distance_names[distance],
+              sum / (double)k, sqrt(sum2 / (double)k), max);
+  }
+  free(d);
+  free(mask);
+}
+
 static void print_summary(FILE *out, const fm_result *r)
 {
   double e1[3], e2[3];
@@ -177,13 +203,16 @@ static void print_summary(FILE *out, const fm_result *r)
     fprintf(out, "fmatrix: %s distance (px): mean %.6g, rms %.6g, max %.6g\n",
             distance_names[k], mean, rms, max);
   }
-  if (!isnan(fm_result_sigma(r))) /* a robust method */
+  if (!isnan(fm_result_sigma(r))) { /* a robust method */
     fprintf(out, "fmatrix: inliers %zu of %zu, sigma %.6g px, %lld subsamples "
             "drawn, %lld degenerate%s%s\n", fm_result_inlier_count(r),
             fm_result_match_count(r), fm_result_sigma(r), fm_result_samples(r),
             fm_result_degenerate_samples(r),
             fm_result_stop_reason(r)[0] ? ", stopped: " : "",
             fm_result_stop_reason(r));
+    for (k = 1; k < 3; k++)
+      print_inlier_residuals(out, r, (fm_distance)k);
+  }
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */

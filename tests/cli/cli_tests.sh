@@ -461,6 +461,22 @@ batch-parallel)
     fail "parallel failed"
   [ "$(wc -l < par.txt)" -eq 8 ] || fail "parallel gave $(wc -l < par.txt) lines"
   cmp -s one.txt par.txt || fail "parallel --pipe differs from one --batch run" ;;
+example-outliers)
+  # The README's first example: the bundled matches with false ones are
+  # fmsynth's, as their header says; the default method finds every planted
+  # inlier and few of the false matches, and its inliers fit within the
+  # noise.
+  ex=$src/examples
+  args=$(sed -n '1s/^# fmsynth (libfm) [0-9.]*: //p' "$ex/outliers.matches")
+  "$fmsynth" $args --mask planted.txt > m.txt || fail "fmsynth $args failed"
+  cmp -s m.txt "$ex/outliers.matches" || fail "examples/outliers.matches is not fmsynth $args"
+  cmp -s planted.txt "$ex/outliers.mask" || fail "examples/outliers.mask is not fmsynth's mask"
+  run "$fmatrix" --verbose --mask found.txt "$ex/outliers.matches"; expect_code 0
+  [ "$(paste -d ' ' found.txt planted.txt | grep -c '^0 1$')" -eq 0 ] || fail "a planted inlier was missed"
+  [ "$(paste -d ' ' found.txt planted.txt | grep -c '^1 0$')" -le 3 ] || fail "more than 3 false matches taken as inliers"
+  expect_err "fmatrix: inliers 142 of 200"
+  grep -E 'sampson distance of the inliers \(px\): mean [0-9.]+, rms 0\.[3-6]' err.txt > /dev/null ||
+    fail "the inliers' Sampson RMS is not about the noise: $(grep inliers err.txt)" ;;
 *)
   fail "unknown case" ;;
 esac

@@ -4,6 +4,7 @@
  * threads estimate the pairs, and the main thread prints the lines in
  * order. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,9 +63,9 @@ static int read_list(const char *prog, const char *path, batch_list *list)
 {
   FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
   char *line = NULL;
-  size_t size = 0, capacity = 0;
+  size_t size = 0, capacity = 0, number = 0;
   ssize_t len;
-  int ok = 1;
+  int ok = 1, nul = 0;
   list->lines = NULL;
   list->count = 0;
   if (!f) {
@@ -73,6 +74,14 @@ static int read_list(const char *prog, const char *path, batch_list *list)
   }
   while (ok && (len = getline(&line, &size, f)) >= 0) {
     char **grown;
+    number++;
+    /* A NUL would cut the file name short: another file would be read. */
+    if (memchr(line, '\0', (size_t)len)) {
+      cli_error(prog, "%s:%zu: NUL byte: not a text list", path, number);
+      ok = 0;
+      nul = 1;
+      break;
+    }
     while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
       line[--len] = '\0';
     if (!is_pair_line(line))
@@ -92,9 +101,9 @@ static int read_list(const char *prog, const char *path, batch_list *list)
       list->count++;
   }
   if (ferror(f)) {
-    cli_error(prog, "%s: read error", path);
+    cli_error(prog, "%s: cannot read the list: %s", path, strerror(errno));
     ok = 0;
-  } else if (!ok) {
+  } else if (!ok && !nul) {
     cli_error(prog, "out of memory");
   }
   free(line);

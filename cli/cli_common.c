@@ -467,10 +467,21 @@ void cli_print_table_help(FILE *out, fm_option_table table)
 
 void cli_json_number(FILE *out, double v)
 {
-  if (isfinite(v))
-    fprintf(out, "%.17g", v);
-  else
+  char text[32];
+  int digits;
+  if (!isfinite(v)) {
     fputs("null", out);
+    return;
+  }
+  /* The fewest digits that read back as v: 0.99, not 0.98999999999999999. */
+  for (digits = 15; digits < 17; digits++) {
+    snprintf(text, sizeof text, "%.*g", digits, v);
+    if (strtod(text, NULL) == v)
+      break;
+  }
+  if (digits == 17)
+    snprintf(text, sizeof text, "%.17g", v);
+  fputs(text, out);
 }
 
 void cli_json_array(FILE *out, size_t n, const double *v)

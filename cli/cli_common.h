@@ -108,7 +108,8 @@ int cli_standard_flag(const char *prog, const char *arg,
 /* Writes the options of table as help text. */
 void cli_print_table_help(FILE *out, fm_option_table table);
 
-/* A number in JSON: finite values with 17 significant digits, others null. */
+/* A number in JSON: finite values with the fewest significant digits (15
+ * to 17) that read back exactly, others null. */
 void cli_json_number(FILE *out, double v);
 /* A JSON array of n numbers. */
 void cli_json_array(FILE *out, size_t n, const double *v);

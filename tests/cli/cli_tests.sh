@@ -443,6 +443,9 @@ batch)
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
+  printf 'p1.txt\np1.txt\0junk\n' > nul.txt
+  run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout
+  run "$fmatrix" --batch /; expect_code 3; expect_err "/: cannot read the list"
   printf 'p1.txt --json\n' > list3.txt
   run "$fmatrix" --batch list3.txt; expect_code 2
   grep -qF "'--json' is no estimation option" out.txt || fail "--json in a line: $(cat out.txt)" ;;

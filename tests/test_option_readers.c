@@ -148,6 +148,45 @@ static void rms_normalization_in_the_estimate(void)
   fm_estimator_free(e);
 }
 
+/* Eight matches with the 8-point F that MATLAB computes from them (six
+ * digits, as quoted in COLMAP's tests): with the RMS scaling of COLMAP and
+ * MATLAB libfm gives that F to the digits quoted; the mean-distance
+ * scaling of the review and OpenCV gives another F, 1e-3 away. */
+static void matlab_reference_with_rms_scaling(void)
+{
+  static const double x1[] = {1.839035, 1.924743, 0.543582, 0.375221,
+                              0.473240, 0.142522, 0.964910, 0.598376,
+                              0.102388, 0.140092, 15.994343, 9.622164,
+                              0.285901, 0.430055, 0.091150, 0.254594};
+  static const double x2[] = {1.002114, 1.129644, 1.521742, 1.846002,
+                              1.084332, 0.275134, 0.293328, 0.588992,
+                              0.839509, 0.087290, 1.779735, 1.116857,
+                              0.878616, 0.602447, 0.642616, 1.028681};
+  double matlab[9] = {-0.217859, 0.419282, -0.0343075, -0.0717941, 0.0451643,
+                      0.0216073, 0.248062, -0.429478, 0.0221019};
+  double F[9], rms = 0, mean = 0;
+  fm_estimator *e = fm_estimator_new();
+  fm_result *r = NULL;
+  int i;
+  fm_normalize_F(matlab, matlab);
+  fm_estimator_set_string(e, "method", "8point");
+  fm_estimator_set_string(e, "normalization", "isotropic-rms");
+  CHECK_STATUS(fm_estimate(e, 8, x1, x2, &r), FM_OK);
+  fm_result_get_F(r, F);
+  fm_result_free(r);
+  for (i = 0; i < 9; i++)
+    rms = fmax(rms, fabs(F[i] - matlab[i]));
+  fm_estimator_set_string(e, "normalization", "isotropic");
+  CHECK_STATUS(fm_estimate(e, 8, x1, x2, &r), FM_OK);
+  fm_result_get_F(r, F);
+  fm_result_free(r);
+  for (i = 0; i < 9; i++)
+    mean = fmax(mean, fabs(F[i] - matlab[i]));
+  CHECK(rms < 2e-6);
+  CHECK(mean > 5e-4);
+  fm_estimator_free(e);
+}
+
 int main(void)
 {
   declarations_name_methods();
@@ -155,5 +194,6 @@ int main(void)
   result_reports_what_was_read();
   rms_normalization_by_hand();
   rms_normalization_in_the_estimate();
+  matlab_reference_with_rms_scaling();
   return test_finish("test_option_readers");
 }

@@ -192,6 +192,11 @@ static void prepare_job(const char *prog, batch_job *job, char *line,
     snprintf(job->error, sizeof job->error, "more than %d words on the line",
              BATCH_MAX_ARGS - 1);
     job->code = CLI_EXIT_USAGE;
+  } else if (strcmp(job->file, "-") == 0) {
+    /* Standard input may hold the list; several pairs cannot share it. */
+    snprintf(job->error, sizeof job->error, "a pair's matches come from a "
+             "file, not from standard input");
+    job->code = CLI_EXIT_USAGE;
   } else if (!(job->e = fm_estimator_copy(base))) {
     snprintf(job->error, sizeof job->error, "out of memory");
     job->code = CLI_EXIT_FAILURE;

@@ -446,6 +446,9 @@ batch)
   printf 'p1.txt\np1.txt\0junk\n' > nul.txt
   run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout
   run "$fmatrix" --batch /; expect_code 3; expect_err "/: cannot read the list"
+  printf -- '-\n' > dash.txt
+  run "$fmatrix" --batch dash.txt; expect_code 2
+  grep -qF '"error": "a pair'"'"'s matches come from a file, not from standard input"' out.txt || fail "'-' in a list: $(cat out.txt)"
   printf 'p1.txt --json\n' > list3.txt
   run "$fmatrix" --batch list3.txt; expect_code 2
   grep -qF "'--json' is no estimation option" out.txt || fail "--json in a line: $(cat out.txt)" ;;

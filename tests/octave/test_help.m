@@ -23,6 +23,11 @@ function test_help (~, src, ~)
               '%s: the convention is not stated', names{k});
     end
   end
+  % The review's convention, with its F the transpose of libfm's.
+  text = get_help_text ('fm_estimate');
+  assert (! isempty (strfind (text, "m^T F m' = 0")) ...
+          && isempty (strfind (text, "m' F m' = 0")), ...
+          'fm_estimate: the review''s convention is not m^T F m'' = 0');
   check_table (get_help_text ('fm_estimate'), fm_options ('estimator'));
   check_table (get_help_text ('fm_synth'), fm_options ('synth'));
   printf ('test_help: %d help texts in the one format\n', numel (names));

@@ -412,9 +412,8 @@ static void methods_text(const char *list, char *buf, size_t size)
   buf[0] = '\0';
   while (*list && used < size) {
     size_t n = strcspn(list, "|");
-    const char *sep = list[n] == '\0'                ? ""
-                      : strchr(list + n + 1, '|') ? ", "
-                                                  : " and ";
+    const char *rest = list + n;
+    const char *sep = *rest == '\0' ? "" : strchr(rest + 1, '|') ? ", " : " and ";
     int w = snprintf(buf + used, size - used, "%.*s%s", (int)n, list, sep);
     if (w < 0)
       break;

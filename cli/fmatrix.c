@@ -1,10 +1,8 @@
 /* fmatrix: estimate the fundamental matrix of matches read from a file or
  * standard input, and print it (x2^T F x1 = 0). */
-#define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "batch.h"
 #include "cli_common.h"
@@ -138,10 +136,10 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
 static const char *const distance_names[] = {"algebraic", "symmetric",
                                              "sampson"};
 
-/* --json and the lines of --batch: the fields of the result's report. */
-static int print_json(FILE *out, const fm_result *r, int one_line)
+/* --json: the fields of the result's report, one top-level field a line. */
+static int print_json(FILE *out, const fm_result *r)
 {
-  if (!cli_json_report(out, r, one_line)) {
+  if (!cli_json_report(out, r, 0)) {
     cli_error(prog, "out of memory");
     return 0;
   }
@@ -325,7 +323,7 @@ static int run(fm_estimator *e, const run_options *opts)
     double F[9];
     code = CLI_EXIT_OK;
     if (opts->json) {
-      if (!print_json(stdout, r, 0))
+      if (!print_json(stdout, r))
         code = CLI_EXIT_FAILURE;
     } else {
       fm_result_get_F(r, F);

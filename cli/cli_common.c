@@ -413,7 +413,9 @@ static void methods_text(const char *list, char *buf, size_t size)
   while (*list && used < size) {
     size_t n = strcspn(list, "|");
     const char *rest = list + n;
-    const char *sep = *rest == '\0' ? "" : strchr(rest + 1, '|') ? ", " : " and ";
+    const char *sep = *rest == '\0'            ? ""
+                      : strchr(rest + 1, '|') ? ", "
+                                              : " and ";
     int w = snprintf(buf + used, size - used, "%.*s%s", (int)n, list, sep);
     if (w < 0)
       break;
@@ -453,8 +455,9 @@ void cli_print_table_help(FILE *out, fm_option_table table)
             fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE");
     snprintf(line, sizeof line, "%s (default %s; %s)%s%s%s",
              fm_options_doc(table, i), fm_options_default(table, i),
-             fm_options_values(table, i), methods[0] ? " Read by methods: " : "",
-             methods, methods[0] ? "." : "");
+             fm_options_values(table, i),
+             methods[0] ? " Read by methods: " : "", methods,
+             methods[0] ? "." : "");
     print_wrapped(out, line, 6, 78);
   }
 }

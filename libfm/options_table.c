@@ -8,9 +8,11 @@
 #define FMI_SEED_RANGE "[0, 9007199254740991]"
 
 /* The last field of an estimator option: the methods that read it (NULL:
- * every method). The sampling methods draw subsamples; the refining ones
- * iterate to a tolerance (lmeds and ransac in their final refinement, the
- * M-estimator in its reweighting). */
+ * every method). The front ends refuse an option given for any other
+ * method, so a new option declares its readers here, and a new method is
+ * added to the lists of the options it reads. The sampling methods draw
+ * subsamples; the refining ones iterate to a tolerance (lmeds and ransac in
+ * their final refinement, the M-estimator in its reweighting). */
 #define FMI_SAMPLING_METHODS "lmeds|ransac"
 #define FMI_REFINING_METHODS "nonlinear|lmeds|m-estimator|ransac"
 

@@ -5,21 +5,48 @@
 #include "test.h"
 #include "internal.h"
 
-/* Every declaration names methods that exist, and the listing agrees with
- * fm_options_read_by. */
+/* The k-th of the '|'-separated names of list into buf; 0 past the end. */
+static int nth_name(const char *list, int k, char *buf, size_t size)
+{
+  size_t n;
+  for (; k > 0; k--) {
+    list = strchr(list, '|');
+    if (!list)
+      return 0;
+    list++;
+  }
+  n = strcspn(list, "|");
+  if (n == 0 || n >= size)
+    return 0;
+  memcpy(buf, list, n);
+  buf[n] = '\0';
+  return 1;
+}
+
+/* Every declaration names methods that exist (a misspelt one would refuse
+ * the option for the method meant), every option is read by some method,
+ * and the listing agrees with fm_options_read_by for every method of the
+ * table, those added later too. */
 static void declarations_name_methods(void)
 {
-  static const char *const methods[] = {"7point", "8point", "8point-fixed",
-                                        "rank2", "nonlinear", "lmeds",
-                                        "m-estimator", "ransac"};
-  size_t i, k, count = fm_options_count(FM_TABLE_ESTIMATOR);
+  const char *methods = fm_options_values(
+      FM_TABLE_ESTIMATOR, (size_t)fm_options_find(FM_TABLE_ESTIMATOR,
+                                                  "method"));
+  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
+  char name[64];
+  int k;
   for (i = 0; i < count; i++) {
-    const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
+    const char *option = fm_options_name(FM_TABLE_ESTIMATOR, i);
     const char *list = fm_options_methods(FM_TABLE_ESTIMATOR, i);
     int readers = 0;
     CHECK(list != NULL);
-    for (k = 0; k < sizeof methods / sizeof *methods; k++) {
-      int read = fm_options_read_by(name, methods[k]);
+    for (k = 0; nth_name(list, k, name, sizeof name); k++) {
+      if (fm_options_read_by(option, name) != 1)
+        fprintf(stderr, "option %s declares '%s', no method\n", option, name);
+      CHECK(fm_options_read_by(option, name) == 1);
+    }
+    for (k = 0; nth_name(methods, k, name, sizeof name); k++) {
+      int read = fm_options_read_by(option, name);
       CHECK(read == 0 || read == 1);
       readers += read;
       if (list[0] == '\0')

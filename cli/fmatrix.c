@@ -1,12 +1,12 @@
 /* fmatrix: estimate the fundamental matrix of matches read from a file or
  * standard input, and print it (x2^T F x1 = 0). */
-#define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "batch.h"
 #include "cli_common.h"
+#include "json_report.h"
 
 static const char *const prog = "fmatrix";
 
@@ -36,6 +36,13 @@ static void usage(FILE *out)
           "              per-match point covariances, pixels^2, one line\n"
           "              'vx1 cxy1 vy1 vx2 cxy2 vy2' per match (method\n"
           "              nonlinear: Mahalanobis distances)\n"
+          "  --batch LIST|-\n"
+          "              estimate many pairs: LIST holds one pair a line, a\n"
+          "              matches file and optionally its own estimation\n"
+          "              options; prints one JSON line per pair in the order\n"
+          "              of the list (with \"file\" and \"exit_status\", and\n"
+          "              \"error\" for a pair that failed), pairs spread over\n"
+          "              --threads cores; works under GNU parallel --pipe\n"
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
@@ -45,8 +52,9 @@ static void usage(FILE *out)
 }
 
 typedef struct run_options {
-  const char *path, *covariances, *mask;
+  const char *path, *covariances, *mask, *batch;
   int json, verbose;
+  unsigned char *given; /* per estimator option: set on the command line */
 } run_options;
 
 static fm_status set_estimator(void *e, const char *name, const char *value)
@@ -67,13 +75,16 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
   int i = 1;
   while (i < argc) {
     const char *arg = argv[i];
+    int k = cli_table_option_index(FM_TABLE_ESTIMATOR, arg);
     int got = cli_parse_table_option(prog, FM_TABLE_ESTIMATOR, e,
                                      set_estimator, estimator_message, argc,
                                      argv, &i);
     if (got < 0)
       return CLI_EXIT_USAGE;
-    if (got > 0)
+    if (got > 0) {
+      opts->given[k] = 1;
       continue;
+    }
     if ((got = cli_standard_flag(prog, arg, usage)) >= 0)
       return got;
     got = cli_value_option(prog, "covariances", "a file name", argc, argv, &i,
@@ -81,6 +92,9 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     if (got == 0)
       got = cli_value_option(prog, "mask", "a file name", argc, argv, &i,
                              &opts->mask);
+    if (got == 0)
+      got = cli_value_option(prog, "batch", "a list file or -", argc, argv,
+                             &i, &opts->batch);
     if (got != 0) {
       if (got < 0)
         return CLI_EXIT_USAGE;
@@ -107,170 +121,56 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     }
     i++;
   }
-  return -1;
-}
-
-static double seconds_now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-/* The pixel position of a homogeneous epipole, or null at infinity. */
-static void json_epipole(FILE *out, const char *name, const double e[3],
-                         int last)
-{
-  fprintf(out, "    \"%s\": {\"homogeneous\": ", name);
-  cli_json_array(out, 3, e);
-  fputs(", \"pixel\": ", out);
-  if (e[2] != 0) {
-    const double p[2] = {e[0] / e[2], e[1] / e[2]};
-    cli_json_array(out, 2, p);
-  } else {
-    fputs("null", out);
+  if (opts->batch && (opts->path || opts->mask || opts->covariances ||
+                      opts->verbose)) {
+    cli_error(prog, "--batch takes its files from the list: no FILE, "
+              "--mask, --covariances or --verbose");
+    return CLI_EXIT_USAGE;
   }
-  fprintf(out, "}%s\n", last ? "" : ",");
+  /* The batch spreads its pairs over option threads, whatever the method. */
+  if (opts->batch)
+    opts->given[fm_options_find(FM_TABLE_ESTIMATOR, "threads")] = 0;
+  return cli_check_options_read(prog, e, opts->given) ? -1 : CLI_EXIT_USAGE;
 }
 
 static const char *const distance_names[] = {"algebraic", "symmetric",
                                              "sampson"};
 
-static void json_residuals(FILE *out, const fm_result *r)
+/* --json: the fields of the result's report, one top-level field a line. */
+static int print_json(FILE *out, const fm_result *r)
 {
-  size_t n = fm_result_match_count(r);
-  double *d = malloc((n ? n : 1) * sizeof *d);
-  int k;
-  fputs("  \"residuals\": {\n", out);
-  for (k = 0; k < 3; k++) {
-    double mean, rms, max;
-    fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
-    fprintf(out, "    \"%s\": {\"mean\": ", distance_names[k]);
-    cli_json_number(out, mean);
-    fputs(", \"rms\": ", out);
-    cli_json_number(out, rms);
-    fputs(", \"max\": ", out);
-    cli_json_number(out, max);
-    if (d && fm_result_get_residuals(r, (fm_distance)k, d) == FM_OK) {
-      fputs(", \"per_match\": ", out);
-      cli_json_array(out, n, d);
-    }
-    fprintf(out, "}%s\n", k < 2 ? "," : "");
+  if (!cli_json_report(out, r, 0)) {
+    cli_error(prog, "out of memory");
+    return 0;
   }
-  fputs("  },\n", out);
-  free(d);
+  fputc('\n', out);
+  return 1;
 }
 
-/* Method nonlinear: how the minimisation went (null fields otherwise). */
-static void json_refinement(FILE *out, const fm_result *r)
+/* Mean, RMS and maximum of a distance over the inliers of r only (those
+ * of the robust methods' outliers would hide how well F fits). */
+static void print_inlier_residuals(FILE *out, const fm_result *r,
+                                   fm_distance distance)
 {
-  int nonlinear = fm_result_criterion(r)[0] != '\0';
-  if (!nonlinear) {
-    fputs("  \"refinement\": null,\n", out);
-    return;
-  }
-  fprintf(out, "  \"refinement\": {\"criterion\": \"%s\", \"optimizer\": "
-          "\"%s\", \"termination\": \"%s\", \"termination_code\": %d, "
-          "\"iterations\": %d, \"evaluations\": %d, \"map_switches\": %d, "
-          "\"initial_cost\": ", fm_result_criterion(r), fm_result_optimizer(r),
-          fm_status_string(fm_result_termination(r)),
-          (int)fm_result_termination(r), fm_result_iterations(r),
-          fm_result_evaluations(r), fm_result_map_switches(r));
-  cli_json_number(out, fm_result_initial_cost(r));
-  fputs(", \"cost\": ", out);
-  cli_json_number(out, fm_result_cost(r));
-  fputs("},\n", out);
-}
-
-/* The robust methods' outputs (every match an inlier of weight 1, sigma
- * null and no samples for the other methods). */
-static void json_robust(FILE *out, const fm_result *r)
-{
-  size_t i, n = fm_result_match_count(r);
+  size_t i, k = 0, n = fm_result_match_count(r);
+  double *d = malloc((n ? n : 1) * sizeof *d), sum = 0, sum2 = 0, max = 0;
   unsigned char *mask = malloc(n ? n : 1);
-  double *weights = malloc((n ? n : 1) * sizeof *weights);
-  fputs("  \"inliers\": ", out);
-  if (mask && fm_result_get_inliers(r, mask) == FM_OK) {
-    fputc('[', out);
+  if (d && mask && fm_result_get_residuals(r, distance, d) == FM_OK &&
+      fm_result_get_inliers(r, mask) == FM_OK) {
     for (i = 0; i < n; i++)
-      fprintf(out, "%s%d", i ? ", " : "", mask[i] != 0);
-    fputc(']', out);
-  } else {
-    fputs("null", out);
+      if (mask[i]) {
+        sum += d[i];
+        sum2 += d[i] * d[i];
+        max = d[i] > max ? d[i] : max;
+        k++;
+      }
+    if (k > 0)
+      fprintf(out, "fmatrix: %s distance of the inliers (px): mean %.6g, "
+              "rms %.6g, max %.6g\n", distance_names[distance],
+              sum / (double)k, sqrt(sum2 / (double)k), max);
   }
-  fprintf(out, ",\n  \"inlier_count\": %zu,\n  \"weights\": ",
-          fm_result_inlier_count(r));
-  if (weights && fm_result_get_weights(r, weights) == FM_OK)
-    cli_json_array(out, n, weights);
-  else
-    fputs("null", out);
-  fputs(",\n  \"sigma\": ", out);
-  cli_json_number(out, fm_result_sigma(r));
-  fprintf(out, ",\n  \"samples\": %lld,\n  \"degenerate_samples\": %lld,\n"
-          "  \"stop_reason\": ", fm_result_samples(r),
-          fm_result_degenerate_samples(r));
-  cli_json_string(out, fm_result_stop_reason(r));
-  fputs(",\n  \"warning\": ", out);
-  cli_json_string(out, fm_result_warning(r));
-  fputs(",\n", out);
+  free(d);
   free(mask);
-  free(weights);
-}
-
-static void json_options(FILE *out, const fm_estimator *e)
-{
-  size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
-  fputs("  \"options\": {", out);
-  for (i = 0; i < count; i++) {
-    const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
-    fm_option_type type = fm_options_type(FM_TABLE_ESTIMATOR, i);
-    char value[64];
-    fm_estimator_get_string(e, name, value, sizeof value);
-    if (type == FM_OPTION_CHOICE)
-      fprintf(out, "%s\"%s\": \"%s\"", i ? ", " : "", name, value);
-    else
-      fprintf(out, "%s\"%s\": %s", i ? ", " : "", name, value);
-  }
-  fputs("},\n", out);
-}
-
-static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
-                       double seconds)
-{
-  double F[9], e1[3], e2[3];
-  long long seed = 0;
-  int k, count = fm_result_solution_count(r);
-  fm_estimator_get_int(e, "seed", &seed);
-  fm_result_get_F(r, F);
-  fm_result_get_epipoles(r, e1, e2);
-  fprintf(out, "{\n  \"version\": \"%s\",\n", fm_version_string());
-  fprintf(out, "  \"convention\": \"x2^T F x1 = 0\",\n");
-  fprintf(out, "  \"method\": \"%s\",\n", fm_result_method(r));
-  fprintf(out, "  \"normalization\": \"%s\",\n", fm_result_normalization(r));
-  fprintf(out, "  \"seed\": %lld,\n", seed);
-  fprintf(out, "  \"n\": %zu,\n", fm_result_match_count(r));
-  fputs("  \"F\": ", out);
-  cli_json_matrix3(out, F);
-  fputs(",\n  \"solutions\": [", out);
-  for (k = 0; k < count; k++) {
-    double S[9];
-    fm_result_get_solution(r, k, S);
-    fputs(k ? ", " : "", out);
-    cli_json_matrix3(out, S);
-  }
-  fputs("],\n  \"epipoles\": {\n", out);
-  json_epipole(out, "image1", e1, 0);
-  json_epipole(out, "image2", e2, 1);
-  fputs("  },\n  \"condition_number\": ", out);
-  cli_json_number(out, fm_result_condition_number(r));
-  fputs(",\n", out);
-  json_refinement(out, r);
-  json_residuals(out, r);
-  json_robust(out, r);
-  json_options(out, e);
-  fputs("  \"timing\": {\"estimate_seconds\": ", out);
-  cli_json_number(out, seconds);
-  fputs("}\n}\n", out);
 }
 
 static void print_summary(FILE *out, const fm_result *r)
@@ -301,13 +201,16 @@ static void print_summary(FILE *out, const fm_result *r)
     fprintf(out, "fmatrix: %s distance (px): mean %.6g, rms %.6g, max %.6g\n",
             distance_names[k], mean, rms, max);
   }
-  if (!isnan(fm_result_sigma(r))) /* a robust method */
+  if (!isnan(fm_result_sigma(r))) { /* a robust method */
     fprintf(out, "fmatrix: inliers %zu of %zu, sigma %.6g px, %lld subsamples "
             "drawn, %lld degenerate%s%s\n", fm_result_inlier_count(r),
             fm_result_match_count(r), fm_result_sigma(r), fm_result_samples(r),
             fm_result_degenerate_samples(r),
             fm_result_stop_reason(r)[0] ? ", stopped: " : "",
             fm_result_stop_reason(r));
+    for (k = 1; k < 3; k++)
+      print_inlier_residuals(out, r, (fm_distance)k);
+  }
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */
@@ -396,7 +299,6 @@ static int run(fm_estimator *e, const run_options *opts)
   cli_matches m;
   fm_result *r = NULL;
   fm_status status;
-  double start;
   int code;
   if (!cli_read_matches(prog, opts->path, &m))
     return CLI_EXIT_INPUT;
@@ -407,7 +309,6 @@ static int run(fm_estimator *e, const run_options *opts)
     cli_matches_free(&m);
     return CLI_EXIT_INPUT;
   }
-  start = seconds_now();
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts->path ? opts->path : "<stdin>",
@@ -419,9 +320,11 @@ static int run(fm_estimator *e, const run_options *opts)
      * estimates do, so that a pipeline never takes F without its mask. */
     code = CLI_EXIT_OUTPUT;
   } else {
-    double seconds = seconds_now() - start, F[9];
+    double F[9];
+    code = CLI_EXIT_OK;
     if (opts->json) {
-      print_json(stdout, e, r, seconds);
+      if (!print_json(stdout, r))
+        code = CLI_EXIT_FAILURE;
     } else {
       fm_result_get_F(r, F);
       cli_print_matrix3(stdout, F);
@@ -436,7 +339,6 @@ static int run(fm_estimator *e, const run_options *opts)
               "evaluations; F may not be the minimum (raise "
               "--max-evaluations)\n", opts->path ? opts->path : "<stdin>",
               fm_status_string(FM_STOP_MAXEVAL), fm_result_evaluations(r));
-    code = CLI_EXIT_OK;
   }
   fm_result_free(r);
   free(cov1);
@@ -448,16 +350,22 @@ static int run(fm_estimator *e, const run_options *opts)
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, NULL, NULL, 0, 0};
+  run_options opts = {NULL, NULL, NULL, NULL, 0, 0, NULL};
   int code;
-  if (!e) {
+  opts.given = calloc(fm_options_count(FM_TABLE_ESTIMATOR), 1);
+  if (!e || !opts.given) {
+    fm_estimator_free(e);
+    free(opts.given);
     cli_error(prog, "out of memory");
     return CLI_EXIT_FAILURE;
   }
   code = parse_args(argc, argv, e, &opts);
-  if (code < 0)
+  if (code < 0 && opts.batch)
+    code = batch_run(prog, opts.batch, e, opts.given);
+  else if (code < 0)
     code = run(e, &opts);
   fm_estimator_free(e);
+  free(opts.given);
   /* A full disk or a closed standard output is no success. */
   if (!cli_close_output(prog, stdout, "<stdout>") && code == CLI_EXIT_OK)
     code = CLI_EXIT_OUTPUT;

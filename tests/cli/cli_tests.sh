@@ -142,7 +142,7 @@ json)
   for key in '"F": [[' '"solutions": [' '"epipoles"' '"image1"' '"pixel"' \
              '"condition_number"' '"symmetric": {"mean"' '"sampson"' \
              '"per_match"' '"method": "7point"' '"seed": 0' '"n": 60' \
-             '"estimate_seconds"' '"rank-tolerance": 1e-10'; do
+             '"estimate_seconds"' '"rank_tolerance": 1e-10'; do
     grep -qF -- "$key" out.txt || fail "JSON lacks $key"
   done
   # Balanced brackets and no bare nan/inf.
@@ -228,7 +228,7 @@ locale)
   LC_ALL=de_DE.UTF-8 "$fmatrix" --json --method nonlinear m.txt > b.json || fail "run failed"
   sed '/estimate_seconds/d' a.json > a2.json; sed '/estimate_seconds/d' b.json > b2.json
   cmp -s a2.json b2.json || fail "fmatrix output depends on the locale"
-  grep -qF '"map-switch-ratio": 0.5' b.json || fail "options written with the locale's point" ;;
+  grep -qF '"map_switch_ratio": 0.5' b.json || fail "options written with the locale's point" ;;
 missing-file)
   run "$fmatrix" no-such-file.txt
   expect_code 3; expect_err "fmatrix: error: no-such-file.txt: cannot open" ;;
@@ -391,6 +391,98 @@ robust-json)
   ! grep -F '"inliers": ' out.txt | grep -qF '0' || fail "8point: an outlier in the mask"
   run "$fmatrix" --verbose --method 8point m.txt; expect_code 0
   ! grep -qF "inliers" err.txt || fail "8point: --verbose reports inliers" ;;
+option-not-read)
+  # An option the chosen method does not read is refused (exit 2, no F),
+  # naming the methods that read it; the same option with such a method
+  # is accepted.
+  "$fmsynth" --n 40 --seed 3 --sigma 0.5 > m.txt
+  run "$fmatrix" --criterion reprojection m.txt; expect_code 2; expect_no_stdout
+  expect_err "fmatrix: error: option --criterion is not read by method ransac, only by nonlinear (choose one with --method)"
+  run "$fmatrix" --method 8point --seed 4 m.txt; expect_code 2
+  expect_err "option --seed is not read by method 8point, only by lmeds and ransac"
+  run "$fmatrix" --normalization affine m.txt; expect_code 2
+  expect_err "only by 7point, 8point, 8point-fixed, rank2, nonlinear and m-estimator"
+  run "$fmatrix" --method lmeds --threshold=2 m.txt; expect_code 2; expect_err "only by ransac"
+  # The order of --method and the option does not matter.
+  run "$fmatrix" --criterion reprojection --method nonlinear m.txt; expect_code 0
+  run "$fmatrix" --method m-estimator --weight huber --inlier-sigmas 3 m.txt; expect_code 0
+  # --help says which methods read an option.
+  "$fmatrix" --help | tr '\n' ' ' | tr -s ' ' | grep -qF "Read by methods: nonlinear." ||
+    fail "--help does not list the methods of --criterion" ;;
+batch)
+  # One JSON line per pair in list order, the same as --json of each pair
+  # on its own (but the timing); failures on their own line; the largest
+  # exit status.
+  for k in 1 2 3 4 5; do
+    "$fmsynth" --n 60 --sigma 0.5 --outliers 0.2 --seed $k > p$k.txt
+  done
+  printf '# pairs\np1.txt\n\np2.txt --method 8point\nmissing.txt\np3.txt --method 8point --seed 2\np4.txt --threshold=1\n  p5.txt\n' > list.txt
+  run "$fmatrix" --batch list.txt --threads 2; expect_code 3
+  [ "$(wc -l < out.txt)" -eq 6 ] || fail "$(wc -l < out.txt) lines for 6 pairs"
+  untimed() { sed 's/"timing": {[^}]*}//; s/"threads": [0-9]*//'; }
+  line() { sed -n "$1p" out.txt; }
+  # --json's lines joined: indentation dropped, a space after a comma.
+  joined() { awk '{ sub(/^ +/, ""); printf "%s%s", $0, (/,$/ ? " " : "") } END { print "" }'; }
+  for spec in "1:p1.txt" "2:p2.txt --method 8point" "5:p4.txt --threshold=1" "6:p5.txt"; do
+    at=${spec%%:*} args=${spec#*:}
+    "$fmatrix" --json $args | joined | untimed > a.txt
+    line "$at" | sed 's/^{"file": "[^"]*", "exit_status": 0, /{/' | untimed > b.txt
+    cmp -s a.txt b.txt || fail "line $at differs from --json of $args: $(diff a.txt b.txt | head -3)"
+  done
+  line 3 | grep -qF '{"file": "missing.txt", "exit_status": 3, "error": "missing.txt: cannot open' || fail "line 3: $(line 3)"
+  line 4 | grep -qF '{"file": "p3.txt", "exit_status": 2, "error": "option --seed is not read by method 8point' || fail "line 4: $(line 4)"
+  # Standard input, and one thread, give the same lines.
+  untimed < out.txt > all.txt
+  "$fmatrix" --batch - < list.txt | untimed > stdin.txt
+  cmp -s all.txt stdin.txt || fail "--batch - differs from --batch FILE"
+  # A failed estimate is exit status 1, on its own line.
+  matches 5 '"1 2 3 4"' > few.txt
+  printf 'p1.txt\nfew.txt\n' > list2.txt
+  run "$fmatrix" --batch list2.txt; expect_code 1
+  sed -n 2p out.txt | grep -qF '"exit_status": 1, "error": "method' || fail "few.txt: $(sed -n 2p out.txt)"
+  # Bad command lines.
+  run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
+  run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
+  printf 'p1.txt\np1.txt\0junk\n' > nul.txt
+  run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout
+  run "$fmatrix" --batch /; expect_code 3; expect_err "/: cannot read the list"
+  printf -- '-\n' > dash.txt
+  run "$fmatrix" --batch dash.txt; expect_code 2
+  grep -qF '"error": "a pair'"'"'s matches come from a file, not from standard input"' out.txt || fail "'-' in a list: $(cat out.txt)"
+  printf 'p1.txt --json\n' > list3.txt
+  run "$fmatrix" --batch list3.txt; expect_code 2
+  grep -qF "'--json' is no estimation option" out.txt || fail "--json in a line: $(cat out.txt)" ;;
+batch-parallel)
+  # GNU parallel splits a list over jobs (here local ones, as --sshlogin
+  # does over machines): the same lines, in the same order, as one run.
+  command -v parallel > /dev/null || fail "GNU parallel is not installed (apt-get install parallel)"
+  for k in 1 2 3 4 5 6 7; do
+    "$fmsynth" --n 50 --sigma 0.5 --outliers 0.2 --seed $k > p$k.txt
+  done
+  printf 'p%s.txt\n' 1 2 3 4 5 6 7 > list.txt
+  echo 'p1.txt --method 8point' >> list.txt
+  untimed() { sed 's/"timing": {[^}]*}//'; }
+  "$fmatrix" --batch list.txt | untimed > one.txt || fail "--batch failed"
+  parallel --will-cite --pipe -N 3 -k -j 3 "$fmatrix" --batch - < list.txt | untimed > par.txt ||
+    fail "parallel failed"
+  [ "$(wc -l < par.txt)" -eq 8 ] || fail "parallel gave $(wc -l < par.txt) lines"
+  cmp -s one.txt par.txt || fail "parallel --pipe differs from one --batch run" ;;
+example-outliers)
+  # The README's first example: the bundled matches with false ones are
+  # fmsynth's, as their header says; the default method finds every planted
+  # inlier and few of the false matches, and its inliers fit within the
+  # noise.
+  ex=$src/examples
+  args=$(sed -n '1s/^# fmsynth (libfm) [0-9.]*: //p' "$ex/outliers.matches")
+  "$fmsynth" $args --mask planted.txt > m.txt || fail "fmsynth $args failed"
+  cmp -s m.txt "$ex/outliers.matches" || fail "examples/outliers.matches is not fmsynth $args"
+  cmp -s planted.txt "$ex/outliers.mask" || fail "examples/outliers.mask is not fmsynth's mask"
+  run "$fmatrix" --verbose --mask found.txt "$ex/outliers.matches"; expect_code 0
+  [ "$(paste -d ' ' found.txt planted.txt | grep -c '^0 1$')" -eq 0 ] || fail "a planted inlier was missed"
+  [ "$(paste -d ' ' found.txt planted.txt | grep -c '^1 0$')" -le 3 ] || fail "more than 3 false matches taken as inliers"
+  expect_err "fmatrix: inliers 142 of 200"
+  grep -E 'sampson distance of the inliers \(px\): mean [0-9.]+, rms 0\.[3-6]' err.txt > /dev/null ||
+    fail "the inliers' Sampson RMS is not about the noise: $(grep inliers err.txt)" ;;
 *)
   fail "unknown case" ;;
 esac

@@ -201,14 +201,16 @@ FM_API const char *fm_result_normalization(const fm_result *self);
  * every option whatever the method; this tells which ones mattered. */
 FM_API int fm_result_option_read(const fm_result *self, const char *name);
 
-/* Method "nonlinear": the criterion and optimizer ("" for the linear
- * methods; "reweighted-8point" for criterion "iterative-linear", which is
- * its own algorithm), how the minimisation ended (FM_CONVERGED, FM_STOP_GRADIENT,
- * FM_STOP_MAXEVAL or FM_STOP_PRECISION; FM_OK for the linear methods, which
- * do not iterate), its iterations, evaluations of the criterion and
- * switches of parameterisation map, and the criterion's cost (sum of
- * squared residuals, pixels^2) at the start and at the end (NaN for the
- * linear methods). */
+/* Method "nonlinear", and the final refinement of the inliers by methods
+ * "lmeds" and "ransac" (option "refine"): the criterion and optimizer (""
+ * for the linear methods; "reweighted-8point" for criterion
+ * "iterative-linear", which is its own algorithm), how the minimisation
+ * ended (FM_CONVERGED, FM_STOP_GRADIENT, FM_STOP_MAXEVAL or
+ * FM_STOP_PRECISION; FM_OK when nothing was minimised, FM_EINVAL for a
+ * NULL result), its iterations, evaluations of the criterion and switches
+ * of parameterisation map, and the criterion's cost (sum of squared
+ * residuals over the matches minimised, pixels^2) at the start and at the
+ * end (NaN when nothing was minimised). */
 FM_API const char *fm_result_criterion(const fm_result *self);
 FM_API const char *fm_result_optimizer(const fm_result *self);
 FM_API fm_status fm_result_termination(const fm_result *self);

@@ -149,6 +149,7 @@ typedef struct fmi_refine_report {
   fm_status termination; /* FM_CONVERGED, FM_STOP_* */
   int iterations, evaluations, map_switches;
   double initial_cost, cost; /* of the criterion, before and after */
+  int ran; /* 1 once a minimisation filled this report */
   /* When not NULL, the cost at every iteration (up to trace_size). */
   double *trace;
   int trace_size, trace_count;

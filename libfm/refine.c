@@ -164,6 +164,7 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
   pb.criterion = (int)self->options[FMI_EST_CRITERION].integer;
   memset(&r->refine, 0, sizeof r->refine);
   status = minimise(self, &pb, Fn, &r->refine);
+  r->refine.ran = status == FM_OK;
   free(work);
   if (status != FM_OK)
     return status;

@@ -135,10 +135,18 @@ const char *fm_result_optimizer(const fm_result *self)
   return self->refine.algorithm ? self->refine.algorithm : self->optimizer_name;
 }
 
+/* Whether the result holds a minimisation's report: method nonlinear's,
+ * or the robust methods' refinement of their inliers. */
+static int refined(const fm_result *self)
+{
+  return self->method == FMI_METHOD_NONLINEAR || self->refine.ran;
+}
+
 fm_status fm_result_termination(const fm_result *self)
 {
-  return self && self->method == FMI_METHOD_NONLINEAR ? self->refine.termination
-                                                      : FM_OK;
+  if (!self)
+    return FM_EINVAL;
+  return refined(self) ? self->refine.termination : FM_OK;
 }
 
 int fm_result_iterations(const fm_result *self)
@@ -158,14 +166,12 @@ int fm_result_map_switches(const fm_result *self)
 
 double fm_result_initial_cost(const fm_result *self)
 {
-  return self && self->method == FMI_METHOD_NONLINEAR
-             ? self->refine.initial_cost : NAN;
+  return self && refined(self) ? self->refine.initial_cost : NAN;
 }
 
 double fm_result_cost(const fm_result *self)
 {
-  return self && self->method == FMI_METHOD_NONLINEAR ? self->refine.cost
-                                                      : NAN;
+  return self && refined(self) ? self->refine.cost : NAN;
 }
 
 /* ---- the robust methods ------------------------------------------------ */

@@ -96,7 +96,7 @@ static void result_functions(void)
   CHECK(isnan(fm_result_condition_number(NULL)));
   CHECK(fm_result_method(NULL) != NULL && fm_result_normalization(NULL));
   CHECK(fm_result_criterion(NULL) != NULL && fm_result_optimizer(NULL));
-  CHECK_STATUS(fm_result_termination(NULL), FM_OK); /* "returns 0" */
+  CHECK_STATUS(fm_result_termination(NULL), FM_EINVAL);
   CHECK(fm_result_iterations(NULL) == 0 && fm_result_evaluations(NULL) == 0);
   CHECK(fm_result_map_switches(NULL) == 0);
   CHECK(isnan(fm_result_initial_cost(NULL)) && isnan(fm_result_cost(NULL)));

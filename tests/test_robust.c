@@ -283,6 +283,14 @@ static void test_outputs(void)
   CHECK(strcmp(fm_result_stop_reason(r), "") != 0);
   CHECK(strcmp(fm_result_warning(r), "") == 0);
   fm_result_free(r);
+  /* The refinement of ransac's inliers reports its costs: the Sampson
+   * cost of the inliers, about their count times (0.5 px)^2, lowered. */
+  CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
+  CHECK(fm_result_cost(r) <= fm_result_initial_cost(r));
+  CHECK(fm_result_cost(r) > 0.5 * 0.25 * (double)fm_result_inlier_count(r) &&
+        fm_result_cost(r) < 2 * 0.25 * (double)fm_result_inlier_count(r));
+  CHECK(fm_result_evaluations(r) > 0);
+  fm_result_free(r);
   /* Linear methods: every match an inlier of weight 1, sigma NaN. */
   CHECK_STATUS(run("8point", &noisy, 1, &r), FM_OK);
   fm_result_get_inliers(r, mask);

@@ -475,6 +475,8 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
                     "matches are degenerate");
     status = FM_EDEGENERATE;
   }
+  if (status == FM_OK)
+    status = fmi_uncertainty_compute(self, r);
   if (status != FM_OK) {
     fm_result_free(r);
     return status;

@@ -239,6 +239,98 @@ FM_API long long fm_result_degenerate_samples(const fm_result *self);
 FM_API const char *fm_result_stop_reason(const fm_result *self);
 FM_API const char *fm_result_warning(const fm_result *self);
 
+/* ---- uncertainty (option "uncertainty", Sect. 3.8) ---------------------- */
+/* With option "uncertainty" "analytic" or "statistical", the result holds
+ * the covariance of F (9 x 9, row-major F, of the unit-norm F returned, so
+ * of rank 7), of each epipole, and for "analytic" of the seven parameters
+ * the covariance was propagated from.
+ * - analytic (3.8.2): first order through the minimisation, Lambda_p =
+ *   sigma^2 A^-1 B A^-1 with A = J^T W J and B = J^T W S W J, J the
+ *   Jacobian of the residuals in the 7 parameters of the 36-map
+ *   parameterisation (Sect. 3.4.2), W the matches' weights and S the
+ *   covariance of each match's residuals for unit noise; for the Sampson
+ *   and reprojection criteria this is the review's (2 C / (n - 7)) H^-1.
+ *   The criterion is that of method "nonlinear" ("epipolar" for
+ *   "iterative-linear", whose fixed point is near its minimiser), of
+ *   option "refine" over the inliers of "lmeds" and "ransac", and of
+ *   option "distance" with the final weights of "m-estimator". Not for
+ *   the linear methods, which minimise no criterion (FM_EINVAL).
+ * - statistical (3.8.1): "uncertainty-runs" re-estimations on the matches
+ *   perturbed by Gaussian noise of level sigma (or of their given
+ *   covariances), each F brought to unit norm and to the sign of the
+ *   estimate; "nonlinear", "m-estimator" and the linear methods run
+ *   again as they are, "lmeds" and "ransac" re-run their final refinement
+ *   (method "nonlinear" with criterion "refine") on their perturbed
+ *   inliers. Streams keyed by (seed, run): the same bits for every
+ *   "threads". Runs that fail are counted and left out.
+ * sigma is estimated from the Sampson distances of the matches with
+ * weight, sigma^2 = sum w_i d_i^2 / (sum w_i - 7); with covariances
+ * (fm_estimate_weighted) those are taken as they are (sigma = 1).
+ * Both need more than 7 matches with weight (FM_ETOOFEW). */
+typedef enum fm_epipole_status {
+  FM_EPIPOLE_NONE = -1,         /* no uncertainty was computed */
+  FM_EPIPOLE_FINITE = 0,        /* its confidence ellipse is bounded */
+  FM_EPIPOLE_NEAR_INFINITY = 1, /* its 95 % confidence region reaches the
+                                   line at infinity: only the homogeneous
+                                   covariance is meaningful */
+  FM_EPIPOLE_AT_INFINITY = 2    /* the epipole is a direction (e[2] = 0) */
+} fm_epipole_status;
+/* "none", "analytic" or "statistical" ("" for a NULL result). */
+FM_API const char *fm_result_uncertainty(const fm_result *self);
+/* The noise level sigma the covariances assume, pixels (1 with given
+ * covariances; NaN without uncertainty). */
+FM_API double fm_result_uncertainty_sigma(const fm_result *self);
+/* Statistical: the runs made and how many of them failed (0 otherwise). */
+FM_API long long fm_result_uncertainty_runs(const fm_result *self);
+FM_API long long fm_result_uncertainty_failures(const fm_result *self);
+/* The 9 x 9 covariance of F (row-major in both indices); statistical also
+ * the mean of the aligned runs (mean may be NULL). FM_EINVAL without
+ * uncertainty. */
+FM_API fm_status fm_result_get_F_covariance(const fm_result *self,
+                                            double cov[81], double mean[9]);
+/* Analytic: the 7 x 7 covariance of the parameters (x, y, x', y' and the
+ * three free of a, b, c, d, Sect. 3.4.2) in the isotropically normalised
+ * coordinates of the matches with weight, and the map: the row i0 and
+ * column j0 (0..2) eliminated and the fixed coefficient (0..3 for a, b, c,
+ * d); map may be NULL. FM_EINVAL otherwise. */
+FM_API fm_status fm_result_get_parameter_covariance(const fm_result *self,
+                                                    double cov[49],
+                                                    int map[3]);
+/* The status of epipole image (1: e1 with F e1 = 0, 2: e2 with F^T e2 = 0). */
+FM_API fm_epipole_status fm_result_epipole_status(const fm_result *self,
+                                                  int image);
+/* The 2 x 2 covariance (pixels^2, row-major) of the epipole's position:
+ * FM_OK when its status is finite; FM_EDEGENERATE near infinity (written:
+ * the first-order value, which does not describe the region) and at
+ * infinity (NaN); FM_EINVAL without uncertainty or for a bad image. */
+FM_API fm_status fm_result_get_epipole_covariance(const fm_result *self,
+                                                  int image, double cov[4]);
+/* The 3 x 3 covariance of the unit homogeneous epipole of
+ * fm_result_get_epipoles (tangent to the unit sphere, of rank 2), defined
+ * at infinity too. */
+FM_API fm_status fm_result_get_epipole_covariance_homogeneous(
+    const fm_result *self, int image, double cov[9]);
+/* The confidence ellipse of probability p (0 < p < 1; chi-square with 2
+ * degrees of freedom, k^2 = -2 ln(1 - p)) of an epipole: its centre
+ * (pixels), its semi-axes (major first) and the angle of the major axis
+ * from the x axis (radians, in (-pi/2, pi/2]). FM_EDEGENERATE when the
+ * epipole is not finite (the ellipse would be unbounded), FM_EINVAL
+ * otherwise as above. */
+FM_API fm_status fm_result_epipole_ellipse(const fm_result *self, int image,
+                                           double p, double center[2],
+                                           double axes[2], double *angle);
+/* The epipolar band of probability p of point x of image `image` (Csurka,
+ * Zeller, Zhang, Faugeras 1997): the conic C = l l^T - k^2 Lambda_l (3 x 3
+ * symmetric, row-major) in the other image, l the unit epipolar line (F x
+ * for image 1, F^T x for image 2) and Lambda_l its covariance from that of
+ * F. A point y of the other image lies in the band when y^T C y <= 0 (y
+ * homogeneous, y[2] = 1): the union of the lines within the confidence
+ * region of l (chi-square, 2 degrees of freedom). The covariance of the
+ * line is written to cov_l (may be NULL). FM_ENONFINITE for a non-finite
+ * x, FM_EINVAL as above. */
+FM_API fm_status fm_result_epipolar_band(const fm_result *self, int image,
+                                         const double x[2], double p,
+                                         double C[9], double cov_l[9]);
 #ifdef __cplusplus
 }
 #endif

@@ -59,6 +59,8 @@ enum {
   FMI_EST_DISTANCE,
   FMI_EST_REFINE,
   FMI_EST_SORTED,
+  FMI_EST_UNCERTAINTY,
+  FMI_EST_UNCERTAINTY_RUNS,
   FMI_EST_COUNT
 };
 /* Choices of "method", in table order. */
@@ -79,6 +81,9 @@ enum { FMI_OPTIMIZER_MINPACK, FMI_OPTIMIZER_NLOPT };
 enum { FMI_INITIAL_8POINT, FMI_INITIAL_8POINT_FIXED, FMI_INITIAL_RANK2 };
 /* Choices of "normalization", in table order. */
 enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE };
+/* Choices of "uncertainty", in table order. */
+enum { FMI_UNCERTAINTY_NONE, FMI_UNCERTAINTY_ANALYTIC,
+       FMI_UNCERTAINTY_STATISTICAL };
 
 /* Order of the synthetic scene's options in its table. */
 enum {
@@ -187,6 +192,7 @@ struct fm_result {
   long long samples, degenerate_samples;
   char stop_reason[64];
   char warning[FMI_MESSAGE_SIZE];
+  struct fmi_uncertainty *uncertainty; /* option uncertainty, or NULL */
 };
 
 /* The six option setters and getters of an object type that has members
@@ -726,5 +732,46 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
 /* est's F in the coordinates of T1, T2 instead of est's own, unit norm. */
 fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
                               const double T2[9], double Fn[9]);
+
+/* ---- uncertainty of F and of the epipoles (uncertainty.c, monte_carlo.c,
+ * confidence.c), Sect. 3.8 ------------------------------------------------ */
+
+typedef struct fmi_uncertainty {
+  int kind;                /* FMI_UNCERTAINTY_ANALYTIC or _STATISTICAL */
+  double sigma;            /* the noise level assumed, pixels */
+  double cov_F[81];        /* of the unit-norm F in pixels, row-major */
+  double mean_F[9];        /* statistical: the mean of the aligned runs */
+  int has_parameters;      /* analytic: cov_p and map are set */
+  double cov_p[49];
+  fmi_map map;
+  double cov_e_h[2][9];    /* of the unit homogeneous epipoles e1, e2 */
+  double cov_e[2][4];      /* of their pixel positions (x, y) */
+  int epipole_status[2];   /* FM_EPIPOLE_* */
+  long long runs, failures;
+} fmi_uncertainty;
+
+/* Computes option uncertainty for the finished result r (est: the
+ * estimate in normalised coordinates) into r->uncertainty. */
+fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r);
+/* The noise level of the matches of nonzero weight w under r->F[0]: from
+ * their Sampson distances with p = 7 degrees of freedom (Sect. 3.8.2);
+ * 1 when the matches have covariances (taken as given). NaN when no more
+ * than 7 matches carry weight. */
+double fmi_uncertainty_sigma(const fm_result *r, const double *w);
+/* The weight of match i in the criterion r->F[0] minimises (1 for the
+ * methods that weight every match alike). */
+double fmi_result_weight(const fm_result *r, size_t i);
+/* Statistical covariance, Sect. 3.8.1 (monte_carlo.c). */
+fm_status fmi_uncertainty_statistical(fm_estimator *self, fm_result *r,
+                                      fmi_uncertainty *u);
+/* The epipoles' covariances of u from u->cov_F (first order) and their
+ * statuses (confidence.c). */
+fm_status fmi_epipole_covariances(const fm_result *r, fmi_uncertainty *u);
+/* The status of epipole e (unit, homogeneous) of covariance cov_h. */
+int fmi_epipole_status(const double e[3], const double cov_h[9]);
+/* The pixel covariance of unit homogeneous e from cov_h (NaN at
+ * infinity). */
+void fmi_epipole_pixel_covariance(const double e[3], const double cov_h[9],
+                                  double cov[4]);
 
 #endif /* FM_INTERNAL_H */

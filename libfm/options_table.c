@@ -61,12 +61,13 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "quality falls below this share of the best map's; 0 never switches"},
   [FMI_EST_SEED] = {
     "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
-    "seed of the random streams of the robust methods (lmeds, ransac); the "
-    "other methods are deterministic"},
+    "seed of the random streams of the robust methods (lmeds, ransac) and "
+    "of uncertainty statistical; the rest is deterministic"},
   [FMI_EST_THREADS] = {
     "threads", FM_OPTION_INT, "1", "[0, 1024]",
-    "threads the robust methods sample with; 0 uses every core. Results are "
-    "bit-identical for every value"},
+    "threads the robust methods sample with (and uncertainty statistical "
+    "re-estimates with); 0 uses every core. Results are bit-identical for "
+    "every value"},
   [FMI_EST_THRESHOLD] = {
     "threshold", FM_OPTION_DOUBLE, "3", "[1e-9, 1e9]",
     "method ransac: largest residual, pixels (on option distance), that an "
@@ -112,6 +113,16 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "sorted", FM_OPTION_BOOL, "false", "true|false",
     "method ransac: the matches come best first (e.g. by descriptor "
     "distance); sample the best ones first (PROSAC)"},
+  [FMI_EST_UNCERTAINTY] = {
+    "uncertainty", FM_OPTION_CHOICE, "none", "none|analytic|statistical",
+    "covariance of F and of the epipoles (Sect. 3.8): none, analytic "
+    "(first-order propagation through the minimised criterion, 3.8.2; "
+    "methods nonlinear, m-estimator, and lmeds and ransac with a refine "
+    "criterion, over their inliers) or statistical (the estimate repeated "
+    "on uncertainty-runs perturbations of the matches, 3.8.1; every method)"},
+  [FMI_EST_UNCERTAINTY_RUNS] = {
+    "uncertainty-runs", FM_OPTION_INT, "1000", "[10, 10000000]",
+    "uncertainty statistical: the number of perturbed re-estimations"},
 };
 
 static const fmi_option_def synth_options[FMI_SYN_COUNT] = {

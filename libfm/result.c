@@ -15,6 +15,7 @@ void fm_result_free(fm_result *self)
   free(self->cov2);
   free(self->inliers);
   free(self->weights);
+  free(self->uncertainty);
   free(self);
 }
 

@@ -1,0 +1,407 @@
+/* Uncertainty of F, Sect. 3.8: option "uncertainty" dispatched, and the
+ * analytical covariance (3.8.2), first-order propagation of the noise of
+ * the matches through the minimisation of the criterion.
+ *
+ * F minimises C(p) = sum_i w_i |r_i(x_i, p)|^2 over the 7 parameters p of
+ * a map of the 36-map parameterisation (Sect. 3.4.2). The implicit
+ * function theorem on dC/dp = 0 with the Gauss-Newton approximation gives
+ * Lambda_p = A^-1 B A^-1, A = sum w_i J_i^T J_i and B = sum w_i^2 J_i^T
+ * Lambda_{r_i} J_i, J_i = d r_i / d p and Lambda_{r_i} the covariance of
+ * match i's residuals, sigma^2 S_i. For the Sampson and reprojection
+ * criteria S_i = 1 (a residual is a distance in the metric of the noise)
+ * and this is the review's (2 C / (n - 7)) H^-1; the epipolar criterion's
+ * two distances share one algebraic residual, so S_i is of rank one. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+double fmi_result_weight(const fm_result *r, size_t i)
+{
+  if (r->weights)
+    return r->weights[i];
+  return r->inliers ? r->inliers[i] : 1;
+}
+
+double fmi_uncertainty_sigma(const fm_result *r, const double *w)
+{
+  double sum = 0, count = 0;
+  size_t i;
+  for (i = 0; i < r->n; i++) {
+    double d;
+    if (w[i] == 0)
+      continue;
+    d = fmi_sampson(r->F[0], &r->x1[2 * i], &r->x2[2 * i]);
+    sum += w[i] * d * d;
+    count += w[i];
+  }
+  if (!(count > 7))
+    return NAN;
+  return r->cov1 ? 1 : sqrt(sum / (count - 7));
+}
+
+/* The criterion (FMI_CRIT_*) whose minimiser r->F[0] is, or -1 when the
+ * method minimises none. */
+static int minimised_criterion(const fm_estimator *self, const fm_result *r)
+{
+  int criterion = (int)self->options[FMI_EST_CRITERION].integer;
+  int refine = (int)self->options[FMI_EST_REFINE].integer;
+  switch (r->method) {
+  case FMI_METHOD_NONLINEAR:
+    /* The reweighted 8-point settles near the epipolar minimiser. */
+    return criterion == FMI_CRIT_ITERATIVE_LINEAR ? FMI_CRIT_EPIPOLAR
+                                                  : criterion;
+  case FMI_METHOD_LMEDS:
+  case FMI_METHOD_RANSAC:
+    return refine == FMI_REFINE_NONE ? -1 : refine - 1;
+  case FMI_METHOD_M_ESTIMATOR:
+    /* (d1^2 + d2^2) / 2 has the epipolar criterion's minimiser. */
+    return self->options[FMI_EST_DISTANCE].integer == FMI_DIST_SAMPSON
+               ? FMI_CRIT_SAMPSON
+               : FMI_CRIT_EPIPOLAR;
+  default:
+    return -1;
+  }
+}
+
+/* The matches in the isotropically normalised coordinates of T1, T2, with
+ * their covariances there (pixel distances, as in refine.c). */
+typedef struct normalised_problem {
+  fmi_problem pb;
+  double T1[9], T2[9];
+  double *work;
+} normalised_problem;
+
+static fm_status normalise_problem(const fm_result *r, int criterion,
+                                   normalised_problem *np)
+{
+  fmi_point_stats st1, st2;
+  size_t i, n = r->n;
+  double s1, s2;
+  fmi_point_stats_compute(n, r->x1, &st1);
+  fmi_point_stats_compute(n, r->x2, &st2);
+  if (fmi_normalization(FMI_NORM_ISOTROPIC, &st1, np->T1) != FM_OK ||
+      fmi_normalization(FMI_NORM_ISOTROPIC, &st2, np->T2) != FM_OK)
+    return FM_EDEGENERATE;
+  np->work = malloc(10 * (n ? n : 1) * sizeof *np->work);
+  if (!np->work)
+    return FM_ENOMEM;
+  s1 = np->T1[0];
+  s2 = np->T2[0];
+  for (i = 0; i < n; i++) {
+    np->work[2 * i] = s1 * r->x1[2 * i] + np->T1[2];
+    np->work[2 * i + 1] = s1 * r->x1[2 * i + 1] + np->T1[5];
+    np->work[2 * n + 2 * i] = s2 * r->x2[2 * i] + np->T2[2];
+    np->work[2 * n + 2 * i + 1] = s2 * r->x2[2 * i + 1] + np->T2[5];
+  }
+  np->pb.n = n;
+  np->pb.x1 = np->work;
+  np->pb.x2 = np->work + 2 * n;
+  np->pb.cov1 = np->pb.cov2 = NULL;
+  np->pb.var1 = s1 * s1;
+  np->pb.var2 = s2 * s2;
+  np->pb.criterion = criterion;
+  if (r->cov1) {
+    for (i = 0; i < 3 * n; i++) {
+      np->work[4 * n + i] = s1 * s1 * r->cov1[i];
+      np->work[7 * n + i] = s2 * s2 * r->cov2[i];
+    }
+    np->pb.cov1 = np->work + 4 * n;
+    np->pb.cov2 = np->work + 7 * n;
+  }
+  return FM_OK;
+}
+
+/* |v|^2 in the metric of a covariance (xx, xy, yy). */
+static double metric_norm2(const double c[3], double v0, double v1)
+{
+  return c[0] * v0 * v0 + 2 * c[1] * v0 * v1 + c[2] * v1 * v1;
+}
+
+/* S_i, the covariance of match i's residuals for unit noise (k x k,
+ * row-major). Epipolar: d1 = r / |h|_1 and d2 = r / |g|_2 of one
+ * algebraic residual r of variance |h|_1^2 + |g|_2^2. */
+static void residual_covariance(const fmi_problem *pb, const double F[9],
+                                size_t i, int count, double S[4])
+{
+  const double *x1 = &pb->x1[2 * i], *x2 = &pb->x2[2 * i];
+  double c1[3] = {pb->var1, 0, pb->var1}, c2[3] = {pb->var2, 0, pb->var2};
+  double h0, h1, g0, g1, qh, qg, a0, a1;
+  if (count == 1) {
+    S[0] = 1;
+    return;
+  }
+  if (pb->cov1) {
+    memcpy(c1, &pb->cov1[3 * i], sizeof c1);
+    memcpy(c2, &pb->cov2[3 * i], sizeof c2);
+  }
+  h0 = F[0] * x2[0] + F[3] * x2[1] + F[6];
+  h1 = F[1] * x2[0] + F[4] * x2[1] + F[7];
+  g0 = F[0] * x1[0] + F[1] * x1[1] + F[2];
+  g1 = F[3] * x1[0] + F[4] * x1[1] + F[5];
+  qh = metric_norm2(c1, h0, h1);
+  qg = metric_norm2(c2, g0, g1);
+  a0 = qh > 0 ? 1 / sqrt(qh) : 0;
+  a1 = qg > 0 ? 1 / sqrt(qg) : 0;
+  S[0] = (qh + qg) * a0 * a0;
+  S[1] = S[2] = (qh + qg) * a0 * a1;
+  S[3] = (qh + qg) * a1 * a1;
+}
+
+/* A = sum w J^T J and B = sum w^2 J^T S J over the matches (7 x 7). */
+static void accumulate_normal_matrices(const fm_result *r,
+                                       const fmi_problem *pb,
+                                       const double F[9], const double Jmap[63],
+                                       double A[49], double B[49])
+{
+  size_t i;
+  memset(A, 0, 49 * sizeof *A);
+  memset(B, 0, 49 * sizeof *B);
+  for (i = 0; i < pb->n; i++) {
+    double w = fmi_result_weight(r, i), res[2], grad[18], J[2][7], S[4];
+    int count, a, b, k, q;
+    if (w == 0)
+      continue;
+    count = fmi_criterion_residuals(pb, F, i, res, grad);
+    for (a = 0; a < count; a++)
+      for (k = 0; k < 7; k++) {
+        J[a][k] = 0;
+        for (q = 0; q < 9; q++)
+          J[a][k] += grad[9 * a + q] * Jmap[7 * q + k];
+      }
+    residual_covariance(pb, F, i, count, S);
+    for (k = 0; k < 7; k++)
+      for (q = 0; q < 7; q++)
+        for (a = 0; a < count; a++) {
+          A[7 * k + q] += w * J[a][k] * J[a][q];
+          for (b = 0; b < count; b++)
+            B[7 * k + q] += w * w * J[a][k] * S[2 * a + b] * J[b][q];
+        }
+  }
+}
+
+/* The inverse of a symmetric positive definite 7 x 7 matrix by Cholesky;
+ * FM_EDEGENERATE when it is not positive definite (the matches do not
+ * determine the parameters). */
+static fm_status spd_inverse7(const double A[49], double Ainv[49])
+{
+  double L[49] = {0}, col[7];
+  int i, j, k;
+  for (j = 0; j < 7; j++) {
+    double d = A[7 * j + j];
+    for (k = 0; k < j; k++)
+      d -= L[7 * j + k] * L[7 * j + k];
+    if (!(d > 1e-14 * fabs(A[7 * j + j])) || !(d > 0))
+      return FM_EDEGENERATE;
+    L[7 * j + j] = sqrt(d);
+    for (i = j + 1; i < 7; i++) {
+      double s = A[7 * i + j];
+      for (k = 0; k < j; k++)
+        s -= L[7 * i + k] * L[7 * j + k];
+      L[7 * i + j] = s / L[7 * j + j];
+    }
+  }
+  for (j = 0; j < 7; j++) {
+    /* Column j of A^-1: solve L y = e_j, then L^T x = y. */
+    for (i = 0; i < 7; i++) {
+      double s = i == j ? 1 : 0;
+      for (k = 0; k < i; k++)
+        s -= L[7 * i + k] * col[k];
+      col[i] = s / L[7 * i + i];
+    }
+    for (i = 6; i >= 0; i--) {
+      double s = col[i];
+      for (k = i + 1; k < 7; k++)
+        s -= L[7 * k + i] * Ainv[7 * k + j];
+      Ainv[7 * i + j] = s / L[7 * i + i];
+    }
+  }
+  return FM_OK;
+}
+
+/* C = X Y Z for square matrices of size m (row-major). */
+static void product3(int m, const double *X, const double *Y, const double *Z,
+                     double *C)
+{
+  double T[81];
+  int i, j, k;
+  for (i = 0; i < m; i++)
+    for (j = 0; j < m; j++) {
+      T[m * i + j] = 0;
+      for (k = 0; k < m; k++)
+        T[m * i + j] += X[m * i + k] * Y[m * k + j];
+    }
+  for (i = 0; i < m; i++)
+    for (j = 0; j < m; j++) {
+      C[m * i + j] = 0;
+      for (k = 0; k < m; k++)
+        C[m * i + j] += T[m * i + k] * Z[m * k + j];
+    }
+}
+
+/* D = d F_pixel / d p (9 x 7) for F_pixel = sign G / |G|, G = T2^T F T1:
+ * each column dF of the map's Jacobian taken to pixels, dG = T2^T dF T1,
+ * and projected on the tangent of the unit sphere at G / |G|. */
+static void pixel_jacobian(const double T1[9], const double T2[9],
+                           const double F[9], const double Jmap[63],
+                           const double F_pixel[9], double D[63])
+{
+  double T2t[9], G[9], norm = 0, dot = 0, sign;
+  int e, k;
+  fmi_transpose3(T2, T2t);
+  fmi_mul3(T2t, F, G);
+  fmi_mul3(G, T1, G);
+  for (e = 0; e < 9; e++) {
+    norm += G[e] * G[e];
+    dot += G[e] * F_pixel[e];
+  }
+  norm = sqrt(norm);
+  sign = dot < 0 ? -1 : 1;
+  for (e = 0; e < 9; e++)
+    G[e] /= norm;
+  for (k = 0; k < 7; k++) {
+    double dF[9], dG[9], along = 0;
+    for (e = 0; e < 9; e++)
+      dF[e] = Jmap[7 * e + k];
+    fmi_mul3(T2t, dF, dG);
+    fmi_mul3(dG, T1, dG);
+    for (e = 0; e < 9; e++)
+      along += dG[e] * G[e];
+    for (e = 0; e < 9; e++)
+      D[7 * e + k] = sign * (dG[e] - along * G[e]) / norm;
+  }
+}
+
+/* Lambda_F = D Lambda_p D^T. */
+static void propagate_to_F(const double D[63], const double cov_p[49],
+                           double cov_F[81])
+{
+  double DC[63];
+  int e, f, k, q;
+  for (e = 0; e < 9; e++)
+    for (k = 0; k < 7; k++) {
+      DC[7 * e + k] = 0;
+      for (q = 0; q < 7; q++)
+        DC[7 * e + k] += D[7 * e + q] * cov_p[7 * q + k];
+    }
+  for (e = 0; e < 9; e++)
+    for (f = 0; f < 9; f++) {
+      cov_F[9 * e + f] = 0;
+      for (k = 0; k < 7; k++)
+        cov_F[9 * e + f] += DC[7 * e + k] * D[7 * f + k];
+    }
+}
+
+/* The covariance of the parameters in the best map of the normalised F,
+ * and of F in pixels. */
+static fm_status propagate(const fm_result *r, const normalised_problem *np,
+                           double sigma, fmi_uncertainty *u)
+{
+  double inv[9], invt[9], Fn[9], p[7], Fm[9], Jmap[63], A[49], B[49];
+  double Ainv[49], D[63];
+  int k;
+  if (fmi_inverse3(np->T1, inv) != FM_OK)
+    return FM_EDEGENERATE;
+  fmi_mul3(r->F[0], inv, Fn);
+  if (fmi_inverse3(np->T2, inv) != FM_OK)
+    return FM_EDEGENERATE;
+  fmi_transpose3(inv, invt);
+  fmi_mul3(invt, Fn, Fn);
+  if (fm_normalize_F(Fn, Fn) != FM_OK ||
+      fmi_map_choose(Fn, &u->map, NULL) != FM_OK ||
+      fmi_map_from_F(&u->map, Fn, p) != FM_OK)
+    return FM_EDEGENERATE;
+  fmi_map_to_F(&u->map, p, Fm);
+  fmi_map_jacobian(&u->map, p, Jmap);
+  accumulate_normal_matrices(r, &np->pb, Fm, Jmap, A, B);
+  if (spd_inverse7(A, Ainv) != FM_OK)
+    return FM_EDEGENERATE;
+  product3(7, Ainv, B, Ainv, u->cov_p);
+  for (k = 0; k < 49; k++)
+    u->cov_p[k] *= sigma * sigma;
+  u->has_parameters = 1;
+  pixel_jacobian(np->T1, np->T2, Fm, Jmap, r->F[0], D);
+  propagate_to_F(D, u->cov_p, u->cov_F);
+  memcpy(u->mean_F, r->F[0], sizeof u->mean_F);
+  return fmi_all_finite(81, u->cov_F) ? FM_OK : FM_ENUMERIC;
+}
+
+static fm_status analytic(fm_estimator *self, fm_result *r,
+                          fmi_uncertainty *u)
+{
+  int criterion = minimised_criterion(self, r);
+  normalised_problem np;
+  fm_status status;
+  if (criterion < 0) {
+    fmi_message_set(self->message, "uncertainty 'analytic' needs a method "
+                    "that minimises a criterion (nonlinear, m-estimator, or "
+                    "lmeds and ransac with a refine criterion), not '%s'",
+                    r->method_name);
+    return FM_EINVAL;
+  }
+  status = normalise_problem(r, criterion, &np);
+  if (status == FM_OK) {
+    status = propagate(r, &np, u->sigma, u);
+    free(np.work);
+  }
+  if (status == FM_ENOMEM)
+    fmi_message_set(self->message, "out of memory");
+  else if (status != FM_OK)
+    fmi_message_set(self->message, "the matches do not determine the "
+                    "parameters of F: no covariance (Sect. 3.8.2)");
+  return status;
+}
+
+static fm_status check_weighted_count(fm_estimator *self, fm_result *r,
+                                      fmi_uncertainty *u)
+{
+  double *w = malloc((r->n ? r->n : 1) * sizeof *w);
+  size_t i;
+  if (!w) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  for (i = 0; i < r->n; i++)
+    w[i] = fmi_result_weight(r, i);
+  u->sigma = fmi_uncertainty_sigma(r, w);
+  free(w);
+  if (u->sigma != u->sigma) {
+    fmi_message_set(self->message, "the uncertainty of F needs more than 7 "
+                    "matches (inliers) with weight: F has 7 degrees of "
+                    "freedom");
+    return FM_ETOOFEW;
+  }
+  return FM_OK;
+}
+
+fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r)
+{
+  int kind = (int)self->options[FMI_EST_UNCERTAINTY].integer;
+  fmi_uncertainty *u;
+  fm_status status;
+  if (kind == FMI_UNCERTAINTY_NONE)
+    return FM_OK;
+  u = calloc(1, sizeof *u);
+  if (!u) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  u->kind = kind;
+  status = check_weighted_count(self, r, u);
+  if (status == FM_OK)
+    status = kind == FMI_UNCERTAINTY_ANALYTIC
+                 ? analytic(self, r, u)
+                 : fmi_uncertainty_statistical(self, r, u);
+  if (status == FM_OK && kind == FMI_UNCERTAINTY_ANALYTIC)
+    status = fmi_epipole_covariances(r, u);
+  if (status != FM_OK && status != FM_ENOMEM && !self->message[0])
+    fmi_message_set(self->message, "the uncertainty of F could not be "
+                    "computed");
+  if (status != FM_OK) {
+    free(u);
+    return status;
+  }
+  r->uncertainty = u;
+  return FM_OK;
+}

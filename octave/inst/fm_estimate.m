@@ -93,8 +93,8 @@
 %                   re-choose the map when its quality falls below this
 %                   share of the best map's; 0 never switches.
 %   seed            [0, 9007199254740991] (default 0)
-%                   seed of the random streams of lmeds and ransac; the
-%                   other methods are deterministic.
+%                   seed of the random streams of lmeds, ransac and
+%                   uncertainty statistical; the rest is deterministic.
 %   threads         [0, 1024] (default 1)
 %                   threads lmeds and ransac sample with, 0 for every core;
 %                   the result is bit-identical for every value.
@@ -127,6 +127,15 @@
 %                   at the end (reprojection: maximum likelihood).
 %   sorted          true|false (default false)
 %                   ransac: the matches come best first; sample those first.
+%   uncertainty     none|analytic|statistical (default none)
+%                   covariance of F and the epipoles (Sect. 3.8) in
+%                   info.uncertainty: analytic (first order through the
+%                   minimised criterion; nonlinear, m-estimator, lmeds and
+%                   ransac over their inliers) or statistical (re-estimation
+%                   on perturbed matches; lmeds and ransac re-run their
+%                   refinement on their inliers).
+%   uncertainty-runs [10, 10000000] (default 1000)
+%                   statistical: the number of perturbed re-estimations.
 %
 % ERRORS
 %   The warning fmatrix:notConverged when method nonlinear stops at

@@ -1,0 +1,350 @@
+/* The uncertainty of F and of the epipoles, Sect. 3.8: the analytical
+ * covariance agrees with the statistical one, its 95 % ellipses and bands
+ * cover the truth about 95 % of the time, an epipole at infinity says so,
+ * and the statistical method gives the same bits on any thread count. */
+#include <string.h>
+
+#include "scenes.h"
+#include "test.h"
+
+static fm_estimator *uncertainty_estimator(const char *method,
+                                           const char *kind, long long runs,
+                                           long long threads)
+{
+  fm_estimator *e = fm_estimator_new();
+  fm_estimator_set_string(e, "method", method);
+  fm_estimator_set_string(e, "uncertainty", kind);
+  fm_estimator_set_int(e, "uncertainty-runs", runs);
+  fm_estimator_set_int(e, "threads", threads);
+  return e;
+}
+
+static fm_result *estimate_uncertainty(const char *method, const char *kind,
+                                       long long runs, const scene *s)
+{
+  fm_estimator *e = uncertainty_estimator(method, kind, runs, 1);
+  fm_result *r = NULL;
+  CHECK_STATUS(fm_estimate(e, s->n, s->x1, s->x2, &r), FM_OK);
+  fm_estimator_free(e);
+  return r;
+}
+
+static void cross(const double a[3], const double b[3], double c[3])
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static int all_finite(const double *v, int count)
+{
+  int k;
+  for (k = 0; k < count; k++)
+    if (!isfinite(v[k]))
+      return 0;
+  return 1;
+}
+
+static double trace(const double *c, int m)
+{
+  double t = 0;
+  int i;
+  for (i = 0; i < m; i++)
+    t += c[m * i + i];
+  return t;
+}
+
+/* Forward motion, epipoles inside the images: the analytical covariance
+ * within 10 % of 3000 statistical runs in the trace of F's and of each
+ * epipole's (small noise, where first order holds). */
+static void test_analytic_matches_statistical(void)
+{
+  static scene s;
+  fm_result *a, *m;
+  double Ca[81], Cm[81], ea[4], em[4];
+  int image;
+  CHECK(make_scene(&s, SCENE_FORWARD, 100, 0.1, 0, 7));
+  a = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+  m = estimate_uncertainty("nonlinear", "statistical", 3000, &s);
+  CHECK(a && m);
+  if (!a || !m)
+    goto done;
+  CHECK(strcmp(fm_result_uncertainty(a), "analytic") == 0);
+  CHECK(strcmp(fm_result_uncertainty(m), "statistical") == 0);
+  CHECK_STATUS(fm_result_get_F_covariance(a, Ca, NULL), FM_OK);
+  CHECK_STATUS(fm_result_get_F_covariance(m, Cm, NULL), FM_OK);
+  CHECK_NEAR(trace(Ca, 9) / trace(Cm, 9), 1, 0.1);
+  for (image = 1; image <= 2; image++) {
+    CHECK_STATUS(fm_result_get_epipole_covariance(a, image, ea), FM_OK);
+    CHECK_STATUS(fm_result_get_epipole_covariance(m, image, em), FM_OK);
+    CHECK_NEAR(trace(ea, 2) / trace(em, 2), 1, 0.1);
+  }
+  /* sigma is estimated with p = 7: near the true 0.1. */
+  CHECK_NEAR(fm_result_uncertainty_sigma(a), 0.1, 0.02);
+  CHECK(fm_result_uncertainty_failures(m) == 0);
+  CHECK(fm_result_uncertainty_runs(m) == 3000);
+done:
+  fm_result_free(a);
+  fm_result_free(m);
+}
+
+/* Whether the true epipole lies in the estimated p-ellipse. */
+static int epipole_covered(const fm_result *r, int image, const double t[2])
+{
+  double c[4], e1[3], e2[3], d0, d1, det;
+  fm_result_get_epipoles(r, e1, e2);
+  if (fm_result_get_epipole_covariance(r, image, c) != FM_OK)
+    return 0;
+  d0 = t[0] - (image == 1 ? e1[0] / e1[2] : e2[0] / e2[2]);
+  d1 = t[1] - (image == 1 ? e1[1] / e1[2] : e2[1] / e2[2]);
+  det = c[0] * c[3] - c[1] * c[2];
+  /* Mahalanobis distance against the chi-square 95 % quantile. */
+  return (c[3] * d0 * d0 - 2 * c[1] * d0 * d1 + c[0] * d1 * d1) / det <=
+         5.991464547107979;
+}
+
+/* Whether the true epipolar line of x1 lies in the band of 95 %: its unit
+ * vector, aligned to the estimated one, within the region of the line's
+ * covariance (rank 2: tested in the plane orthogonal to the line). */
+static int line_covered(const fm_result *r, const double Ftrue[9],
+                        const double x1[2])
+{
+  double C[9], L[9], F[9], l[3], t[3], ln = 0, tn = 0, dot = 0, d[3];
+  double u[3], v[3], a, b, c, du, dv, det;
+  const double x_axis[3] = {1, 0, 0};
+  int k;
+  fm_result_get_F(r, F);
+  if (fm_result_epipolar_band(r, 1, x1, 0.95, C, L) != FM_OK)
+    return 0;
+  for (k = 0; k < 3; k++) {
+    l[k] = F[3 * k] * x1[0] + F[3 * k + 1] * x1[1] + F[3 * k + 2];
+    t[k] = Ftrue[3 * k] * x1[0] + Ftrue[3 * k + 1] * x1[1] + Ftrue[3 * k + 2];
+    ln += l[k] * l[k];
+    tn += t[k] * t[k];
+    dot += l[k] * t[k];
+  }
+  for (k = 0; k < 3; k++)
+    d[k] = (dot < 0 ? -1 : 1) * t[k] / sqrt(tn) - l[k] / sqrt(ln);
+  /* An orthonormal basis u, v of the plane orthogonal to l. */
+  cross(l, x_axis, u);
+  a = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (k = 0; k < 3; k++)
+    u[k] /= a;
+  cross(l, u, v);
+  a = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (k = 0; k < 3; k++)
+    v[k] /= a;
+  a = b = c = du = dv = 0;
+  for (k = 0; k < 9; k++) {
+    a += u[k / 3] * L[k] * u[k % 3];
+    b += u[k / 3] * L[k] * v[k % 3];
+    c += v[k / 3] * L[k] * v[k % 3];
+  }
+  for (k = 0; k < 3; k++) {
+    du += d[k] * u[k];
+    dv += d[k] * v[k];
+  }
+  det = a * c - b * b;
+  return (c * du * du - 2 * b * du * dv + a * dv * dv) / det <=
+         5.991464547107979;
+}
+
+/* 300 independent noise draws (forward motion, n = 50, sigma = 0.5 px):
+ * the true epipoles inside their analytical 95 % ellipses, and the true
+ * epipolar line of a point inside its 95 % band, 95 % of the time (the
+ * binomial standard deviation is 1.3 %: 90 to 99 % is over 3 of them). */
+static void test_coverage(void)
+{
+  static scene s;
+  double t1[2], t2[2], e1[3], e2[3], x[2] = {200, 150};
+  int draw, hits1 = 0, hits2 = 0, band = 0, draws = 300;
+  CHECK(make_scene(&s, SCENE_FORWARD, 50, 0, 0, 1));
+  fm_epipoles(s.F, e1, e2);
+  t1[0] = e1[0] / e1[2]; t1[1] = e1[1] / e1[2];
+  t2[0] = e2[0] / e2[2]; t2[1] = e2[1] / e2[2];
+  for (draw = 0; draw < draws; draw++) {
+    static scene noisy;
+    fm_result *r;
+    CHECK(make_scene(&noisy, SCENE_FORWARD, 50, 0.5, 0, 1000 + draw));
+    r = estimate_uncertainty("nonlinear", "analytic", 0, &noisy);
+    if (!r)
+      continue;
+    hits1 += epipole_covered(r, 1, t1);
+    hits2 += epipole_covered(r, 2, t2);
+    band += line_covered(r, noisy.F, x);
+    fm_result_free(r);
+  }
+  CHECK(hits1 >= 0.90 * draws && hits1 <= 0.99 * draws);
+  CHECK(hits2 >= 0.90 * draws && hits2 <= 0.99 * draws);
+  CHECK(band >= 0.90 * draws && band <= 0.99 * draws);
+}
+
+/* A pure sideways motion puts both epipoles at infinity: their statuses
+ * say so, no pixel ellipse is given, the homogeneous covariance is. */
+static void test_epipole_at_infinity(void)
+{
+  static scene s;
+  fm_result *r;
+  double c[4], h[9], centre[2], axes[2], angle;
+  int image;
+  CHECK(make_scene(&s, SCENE_SIDEWAYS, 100, 1, 0, 3));
+  r = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+  CHECK(r != NULL);
+  for (image = 1; r && image <= 2; image++) {
+    CHECK(fm_result_epipole_status(r, image) != FM_EPIPOLE_FINITE);
+    CHECK(fm_result_epipole_status(r, image) != FM_EPIPOLE_NONE);
+    CHECK_STATUS(fm_result_get_epipole_covariance(r, image, c),
+                 FM_EDEGENERATE);
+    CHECK_STATUS(fm_result_epipole_ellipse(r, image, 0.95, centre, axes,
+                                           &angle), FM_EDEGENERATE);
+    CHECK_STATUS(fm_result_get_epipole_covariance_homogeneous(r, image, h),
+                 FM_OK);
+    CHECK(h[0] + h[4] + h[8] > 0 && all_finite(h, 9));
+  }
+  fm_result_free(r);
+}
+
+/* The statistical method: one seed, the same bits on 1 and 3 threads;
+ * another seed, other bits. */
+static void test_threads_independence(void)
+{
+  static scene s;
+  double C[3][81];
+  int k;
+  CHECK(make_scene(&s, SCENE_GENERAL, 40, 1, 0, 5));
+  for (k = 0; k < 3; k++) {
+    fm_estimator *e =
+        uncertainty_estimator("nonlinear", "statistical", 60, k == 1 ? 3 : 1);
+    fm_result *r = NULL;
+    fm_estimator_set_int(e, "seed", k == 2 ? 8 : 7);
+    CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_OK);
+    CHECK_STATUS(fm_result_get_F_covariance(r, C[k], NULL), FM_OK);
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+  CHECK(memcmp(C[0], C[1], sizeof C[0]) == 0);
+  CHECK(memcmp(C[0], C[2], sizeof C[0]) != 0);
+}
+
+/* ransac: the covariance of the refinement over the inliers, which
+ * outliers do not inflate: close to nonlinear's on the clean matches. */
+static void test_robust_on_inliers(void)
+{
+  static scene s;
+  fm_estimator *e = uncertainty_estimator("ransac", "analytic", 0, 1);
+  fm_result *r = NULL, *clean = NULL;
+  double C[81], Cc[81];
+  CHECK(make_scene(&s, SCENE_FORWARD, 200, 0.5, 0.3, 11));
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_OK);
+  if (r) {
+    static scene in;
+    size_t i;
+    in.n = 0;
+    for (i = 0; i < s.n; i++)
+      if (s.inlier[i]) {
+        memcpy(&in.x1[2 * in.n], &s.x1[2 * i], 2 * sizeof(double));
+        memcpy(&in.x2[2 * in.n], &s.x2[2 * i], 2 * sizeof(double));
+        in.n++;
+      }
+    clean = estimate_uncertainty("nonlinear", "analytic", 0, &in);
+    CHECK_STATUS(fm_result_get_F_covariance(r, C, NULL), FM_OK);
+    CHECK_STATUS(fm_result_get_F_covariance(clean, Cc, NULL), FM_OK);
+    CHECK_NEAR(trace(C, 9) / trace(Cc, 9), 1, 0.15);
+    CHECK_NEAR(fm_result_uncertainty_sigma(r), 0.5, 0.1);
+  }
+  fm_result_free(r);
+  fm_result_free(clean);
+  fm_estimator_free(e);
+}
+
+/* What has no covariance says so: a linear method's analytic one, ransac
+ * without a refinement, 8 matches statistical of which none may fail
+ * silently, and results without uncertainty. */
+static void test_refusals(void)
+{
+  static scene s;
+  fm_estimator *e = uncertainty_estimator("8point", "analytic", 0, 1);
+  fm_result *r = NULL;
+  double C[81], c[4], x[2] = {1, 2}, band[9];
+  CHECK(make_scene(&s, SCENE_GENERAL, 30, 1, 0, 2));
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
+  CHECK(strstr(fm_estimator_message(e), "analytic") != NULL);
+  fm_estimator_set_string(e, "method", "ransac");
+  fm_estimator_set_string(e, "refine", "none");
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
+  fm_estimator_set_string(e, "uncertainty", "statistical");
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
+  /* 7 matches: no degrees of freedom left for sigma. */
+  fm_estimator_set_string(e, "method", "7point");
+  CHECK_STATUS(fm_estimate(e, 7, s.x1, s.x2, &r), FM_ETOOFEW);
+  CHECK(strstr(fm_estimator_message(e), "more than 7") != NULL);
+  /* 8 are enough. */
+  CHECK_STATUS(fm_estimate(e, 8, s.x1, s.x2, &r), FM_OK);
+  fm_result_free(r);
+  fm_estimator_set_string(e, "method", "nonlinear");
+  fm_estimator_set_string(e, "uncertainty", "analytic");
+  CHECK_STATUS(fm_estimate(e, 8, s.x1, s.x2, &r), FM_OK);
+  fm_result_free(r);
+  CHECK_STATUS(fm_estimator_set_string(e, "uncertainty", "bogus"), FM_EINVAL);
+  CHECK_STATUS(fm_estimator_set_int(e, "uncertainty-runs", 1), FM_EINVAL);
+  /* A result without uncertainty, and NULL. */
+  fm_estimator_set_string(e, "uncertainty", "none");
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_OK);
+  CHECK(strcmp(fm_result_uncertainty(r), "none") == 0);
+  CHECK_STATUS(fm_result_get_F_covariance(r, C, NULL), FM_EINVAL);
+  CHECK_STATUS(fm_result_get_epipole_covariance(r, 1, c), FM_EINVAL);
+  CHECK(fm_result_epipole_status(r, 1) == FM_EPIPOLE_NONE);
+  CHECK_STATUS(fm_result_epipolar_band(r, 1, x, 0.95, band, NULL),
+               FM_EINVAL);
+  fm_result_free(r);
+  CHECK(strcmp(fm_result_uncertainty(NULL), "") == 0);
+  CHECK(fm_result_uncertainty_sigma(NULL) != fm_result_uncertainty_sigma(NULL));
+  CHECK_STATUS(fm_result_get_F_covariance(NULL, C, NULL), FM_EINVAL);
+  CHECK_STATUS(fm_result_get_parameter_covariance(NULL, C, NULL), FM_EINVAL);
+  fm_estimator_free(e);
+}
+
+/* Bad arguments of the getters on a result with uncertainty. */
+static void test_bad_arguments(void)
+{
+  static scene s;
+  fm_result *r;
+  double c[81], centre[2], axes[2], angle, band[9];
+  double nan_point[2] = {NAN, 0}, x[2] = {100, 100};
+  int map[3];
+  CHECK(make_scene(&s, SCENE_FORWARD, 50, 1, 0, 4));
+  r = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+  if (!r)
+    return;
+  CHECK_STATUS(fm_result_get_epipole_covariance(r, 0, c), FM_EINVAL);
+  CHECK_STATUS(fm_result_get_epipole_covariance(r, 3, c), FM_EINVAL);
+  CHECK_STATUS(fm_result_get_epipole_covariance(r, 1, NULL), FM_EINVAL);
+  CHECK_STATUS(fm_result_epipole_ellipse(r, 1, 0, centre, axes, &angle),
+               FM_EINVAL);
+  CHECK_STATUS(fm_result_epipole_ellipse(r, 1, 1, centre, axes, &angle),
+               FM_EINVAL);
+  CHECK_STATUS(fm_result_epipole_ellipse(r, 1, NAN, centre, axes, &angle),
+               FM_EINVAL);
+  CHECK_STATUS(fm_result_epipolar_band(r, 1, nan_point, 0.95, band, NULL),
+               FM_ENONFINITE);
+  CHECK_STATUS(fm_result_epipolar_band(r, 2, x, 0.95, NULL, NULL), FM_EINVAL);
+  CHECK_STATUS(fm_result_get_parameter_covariance(r, c, map), FM_OK);
+  CHECK(map[0] >= 0 && map[0] < 3 && map[1] >= 0 && map[1] < 3 &&
+        map[2] >= 0 && map[2] < 4);
+  CHECK_STATUS(fm_result_epipole_ellipse(r, 2, 0.95, centre, axes, &angle),
+               FM_OK);
+  CHECK(axes[0] >= axes[1] && axes[1] > 0);
+  fm_result_free(r);
+}
+
+int main(void)
+{
+  test_analytic_matches_statistical();
+  test_coverage();
+  test_epipole_at_infinity();
+  test_threads_independence();
+  test_robust_on_inliers();
+  test_refusals();
+  test_bad_arguments();
+  return test_finish("test_uncertainty");
+}

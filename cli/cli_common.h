@@ -114,4 +114,9 @@ FILE *cli_open_output(const char *prog, const char *path);
  * reason" and returns 0. */
 int cli_close_output(const char *prog, FILE *f, const char *name);
 
+/* fmatrix: the "uncertainty" member of --json (null without uncertainty)
+ * and the --verbose lines of the epipoles' 95 % ellipses (none without). */
+void cli_json_uncertainty(FILE *out, const fm_result *r);
+void cli_print_uncertainty(FILE *out, const fm_result *r);
+
 #endif /* FM_CLI_COMMON_H */

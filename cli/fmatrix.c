@@ -267,6 +267,7 @@ static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
   json_refinement(out, r);
   json_residuals(out, r);
   json_robust(out, r);
+  cli_json_uncertainty(out, r);
   json_options(out, e);
   fputs("  \"timing\": {\"estimate_seconds\": ", out);
   cli_json_number(out, seconds);
@@ -308,6 +309,7 @@ static void print_summary(FILE *out, const fm_result *r)
             fm_result_degenerate_samples(r),
             fm_result_stop_reason(r)[0] ? ", stopped: " : "",
             fm_result_stop_reason(r));
+  cli_print_uncertainty(out, r);
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */

@@ -391,6 +391,39 @@ robust-json)
   ! grep -F '"inliers": ' out.txt | grep -qF '0' || fail "8point: an outlier in the mask"
   run "$fmatrix" --verbose --method 8point m.txt; expect_code 0
   ! grep -qF "inliers" err.txt || fail "8point: --verbose reports inliers" ;;
+uncertainty)
+  # The covariances of F and of the epipoles in the JSON, the ellipses with
+  # --verbose, an epipole at infinity, and the refusal of a linear method.
+  "$fmsynth" --n 100 --sigma 1 --seed 3 --baseline-x 0.15 --baseline-z 1 > m.txt
+  for kind in analytic statistical; do
+    run "$fmatrix" --json --method nonlinear --uncertainty $kind --uncertainty-runs 50 m.txt
+    expect_code 0
+    for key in "\"uncertainty\": {" "\"method\": \"$kind\"" '"F": {"covariance": [' \
+               '"image1": {"status": "finite", "covariance": [[' \
+               '"image2": {"status": "finite", "covariance": [[' \
+               '"homogeneous_covariance": [[' '"ellipse": {"probability": 0.95'; do
+      grep -qF -- "$key" out.txt || fail "$kind: JSON lacks $key"
+    done
+    awk '{ o += gsub(/[[{]/, "&"); c += gsub(/[]}]/, "&") } END { exit o != c }' out.txt || fail "unbalanced JSON"
+    ! grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' out.txt || fail "non-finite number in JSON"
+  done
+  run "$fmatrix" --verbose --method nonlinear --uncertainty analytic m.txt; expect_code 0
+  expect_err "fmatrix: uncertainty analytic, sigma "
+  expect_err "fmatrix: e1 95 % ellipse: centre ("
+  run "$fmatrix" --json --uncertainty analytic m.txt; expect_code 0
+  grep -qF '"uncertainty": {' out.txt || fail "ransac: no uncertainty"
+  run "$fmatrix" --json m.txt; expect_code 0
+  grep -qF '"uncertainty": null,' out.txt || fail "uncertainty not null by default"
+  "$fmsynth" --n 60 --sigma 1 --seed 3 --baseline-x 1 --baseline-y 0 --baseline-z 0 \
+    --pan 0 --tilt 0 --roll 0 > side.txt
+  run "$fmatrix" --json --method nonlinear --uncertainty analytic side.txt; expect_code 0
+  grep -qE '"image1": \{"status": "(near-infinity|at-infinity)", "covariance": null' out.txt ||
+    fail "sideways: epipole 1 not reported at infinity"
+  run "$fmatrix" --verbose --method nonlinear --uncertainty analytic side.txt; expect_code 0
+  expect_err "no bounded ellipse"
+  run "$fmatrix" --method 8point --uncertainty analytic m.txt; expect_code 2
+  expect_err "uncertainty 'analytic' needs a method that minimises a criterion"
+  run "$fmatrix" --uncertainty-runs 5 m.txt; expect_code 2 ;;
 *)
   fail "unknown case" ;;
 esac

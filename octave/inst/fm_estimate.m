@@ -40,7 +40,20 @@
 %   pixels; NaN for non-robust methods), samples and degenerate_samples
 %   (subsamples drawn, and those rejected as degenerate), stop_reason (why
 %   the sampling stopped, '' without sampling), warning ('' or why F may be
-%   wrong although it was computed), and options.
+%   wrong although it was computed), options, and uncertainty ([] unless
+%   option Uncertainty is analytic or statistical): method, sigma (the
+%   noise level assumed, pixels), runs and failures (statistical),
+%   F_covariance (9-by-9, of F(:), Octave's column order, for the unit-norm
+%   F; rank 7), F_mean (statistical: the mean of the runs), the analytic
+%   parameter_covariance (7-by-7, of the 36-map parameters of Sect. 3.4.2
+%   in normalised coordinates) and parameter_map ([i0 j0 fixed], 1-based),
+%   and epipoles.image1 and .image2, each with status ('finite',
+%   'near-infinity' when its 95 % confidence region reaches the line at
+%   infinity, 'at-infinity'), covariance (2-by-2, pixels^2; [] unless
+%   finite), homogeneous_covariance (3-by-3, of the unit epipole) and
+%   ellipse (95 %: center, axes, angle in radians; [] unless finite).
+%   fm_plot_epipolar draws the ellipses and fm_epipolar_band the band of a
+%   point.
 %
 % OPTIONS
 %   Names are those of libfm's options table (fm_options), matched ignoring
@@ -296,3 +309,31 @@ end
 %!error <distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)], 'Method', '8point')
 %!error <only 7 of the 14 matches are distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)])
 %!error id=fmatrix:degenerate fm_estimate (x1, x1 * [1.1 0; 0 0.9] + 3)
+
+%!test
+%! % The uncertainty: F's covariance in F(:) order, tangent to the unit
+%! % sphere at F (F(:) in its null space, which the transposed order fails).
+%! [a1, a2] = fm_synth ('N', 80, 'Sigma', 0.5, 'Seed', 2, 'BaselineX', 0.15, ...
+%!                      'BaselineZ', 1);
+%! [F, ~, info] = fm_estimate (a1, a2, 'Method', 'nonlinear', ...
+%!                             'Uncertainty', 'analytic');
+%! u = info.uncertainty;
+%! assert (u.method, 'analytic');
+%! assert (size (u.F_covariance), [9 9]);
+%! Ft = F';
+%! assert (norm (u.F_covariance * F(:)) < 1e-9 * norm (u.F_covariance));
+%! assert (norm (u.F_covariance * Ft(:)) > 1e-3 * norm (u.F_covariance));
+%! assert (norm (u.F_covariance, 'fro'), norm (u.F_covariance', 'fro'), 0);
+%! assert (u.epipoles.image1.status, 'finite');
+%! assert (size (u.epipoles.image2.covariance), [2 2]);
+%! assert (u.epipoles.image1.ellipse.axes(1) >= u.epipoles.image1.ellipse.axes(2));
+%! assert (u.sigma > 0.3 && u.sigma < 0.7);
+%! [~, ~, info] = fm_estimate (a1, a2, 'Method', 'nonlinear', ...
+%!                             'Uncertainty', 'statistical', 'UncertaintyRuns', 200);
+%! assert (info.uncertainty.runs, 200);
+%! ratio = trace (info.uncertainty.F_covariance) / trace (u.F_covariance);
+%! assert (ratio > 0.7 && ratio < 1.4);
+%! [~, ~, info] = fm_estimate (a1, a2);
+%! assert (isempty (info.uncertainty));
+
+%!error <needs a method that minimises a criterion> fm_estimate (x1, x2, 'Method', '8point', 'Uncertainty', 'analytic')

@@ -104,6 +104,100 @@ static void set_robust_fields(mxArray *info, const fm_result *r)
   mxSetField(info, 0, "warning", mxCreateString(fm_result_warning(r)));
 }
 
+/* The covariance of F in the order of F(:) (column-major), Octave's own:
+ * entry (i + 3 j, k + 3 l) is the library's (3 i + j, 3 k + l). */
+static mxArray *F_covariance_array(const double cov[81])
+{
+  mxArray *a = mxCreateDoubleMatrix(9, 9, mxREAL);
+  double *out = mxGetPr(a);
+  int i, j, k, l;
+  for (i = 0; i < 3; i++)
+    for (j = 0; j < 3; j++)
+      for (k = 0; k < 3; k++)
+        for (l = 0; l < 3; l++)
+          out[(i + 3 * j) + 9 * (k + 3 * l)] = cov[9 * (3 * i + j) + 3 * k + l];
+  return a;
+}
+
+static const char *epipole_status_name(fm_epipole_status status)
+{
+  return status == FM_EPIPOLE_FINITE          ? "finite"
+         : status == FM_EPIPOLE_NEAR_INFINITY ? "near-infinity"
+                                              : "at-infinity";
+}
+
+/* One epipole's status, covariances and 95 % ellipse ([] unless finite). */
+static mxArray *epipole_uncertainty(const fm_result *r, int image)
+{
+  static const char *fields[] = {"status", "covariance",
+                                 "homogeneous_covariance", "ellipse"};
+  static const char *ellipse_fields[] = {"probability", "center", "axes",
+                                         "angle"};
+  mxArray *s = mxCreateStructMatrix(1, 1, 4, fields), *ell;
+  double c[4], h[9], centre[2], axes[2], angle;
+  mxSetField(s, 0, "status", mxCreateString(epipole_status_name(
+                                 fm_result_epipole_status(r, image))));
+  mxSetField(s, 0, "covariance",
+             fm_result_get_epipole_covariance(r, image, c) == FM_OK
+                 ? fmx_create_matrix(c, 2, 2)
+                 : mxCreateDoubleMatrix(0, 0, mxREAL));
+  fm_result_get_epipole_covariance_homogeneous(r, image, h);
+  mxSetField(s, 0, "homogeneous_covariance", fmx_create_matrix(h, 3, 3));
+  if (fm_result_epipole_ellipse(r, image, 0.95, centre, axes, &angle) ==
+      FM_OK) {
+    ell = mxCreateStructMatrix(1, 1, 4, ellipse_fields);
+    mxSetField(ell, 0, "probability", mxCreateDoubleScalar(0.95));
+    mxSetField(ell, 0, "center", fmx_create_matrix(centre, 1, 2));
+    mxSetField(ell, 0, "axes", fmx_create_matrix(axes, 1, 2));
+    mxSetField(ell, 0, "angle", mxCreateDoubleScalar(angle));
+  } else {
+    ell = mxCreateDoubleMatrix(0, 0, mxREAL);
+  }
+  mxSetField(s, 0, "ellipse", ell);
+  return s;
+}
+
+/* Option uncertainty (Sect. 3.8): [] without it. */
+static mxArray *uncertainty_struct(const fm_result *r)
+{
+  static const char *fields[] = {"method", "sigma", "runs", "failures",
+                                 "F_covariance", "F_mean",
+                                 "parameter_covariance", "parameter_map",
+                                 "epipoles"};
+  static const char *epipole_fields[] = {"image1", "image2"};
+  double cov[81], mean[9], cov_p[49];
+  int map[3];
+  mxArray *s, *ep;
+  if (fm_result_get_F_covariance(r, cov, mean) != FM_OK)
+    return mxCreateDoubleMatrix(0, 0, mxREAL);
+  s = mxCreateStructMatrix(1, 1, 9, fields);
+  mxSetField(s, 0, "method", mxCreateString(fm_result_uncertainty(r)));
+  mxSetField(s, 0, "sigma",
+             mxCreateDoubleScalar(fm_result_uncertainty_sigma(r)));
+  mxSetField(s, 0, "runs",
+             mxCreateDoubleScalar((double)fm_result_uncertainty_runs(r)));
+  mxSetField(s, 0, "failures",
+             mxCreateDoubleScalar((double)fm_result_uncertainty_failures(r)));
+  mxSetField(s, 0, "F_covariance", F_covariance_array(cov));
+  mxSetField(s, 0, "F_mean", fm_result_uncertainty_runs(r) > 0
+                                 ? fmx_create_matrix(mean, 3, 3)
+                                 : mxCreateDoubleMatrix(0, 0, mxREAL));
+  if (fm_result_get_parameter_covariance(r, cov_p, map) == FM_OK) {
+    const double m[3] = {map[0] + 1, map[1] + 1, map[2] + 1};
+    mxSetField(s, 0, "parameter_covariance", fmx_create_matrix(cov_p, 7, 7));
+    mxSetField(s, 0, "parameter_map", fmx_create_matrix(m, 1, 3));
+  } else {
+    mxSetField(s, 0, "parameter_covariance",
+               mxCreateDoubleMatrix(0, 0, mxREAL));
+    mxSetField(s, 0, "parameter_map", mxCreateDoubleMatrix(0, 0, mxREAL));
+  }
+  ep = mxCreateStructMatrix(1, 1, 2, epipole_fields);
+  mxSetField(ep, 0, "image1", epipole_uncertainty(r, 1));
+  mxSetField(ep, 0, "image2", epipole_uncertainty(r, 2));
+  mxSetField(s, 0, "epipoles", ep);
+  return s;
+}
+
 /* The same fields as `fmatrix --json` (the inliers are the second
  * output). */
 static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
@@ -113,7 +207,7 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
                                  "refinement", "residuals", "inlier_count",
                                  "weights", "sigma", "samples",
                                  "degenerate_samples", "stop_reason",
-                                 "warning", "options"};
+                                 "warning", "options", "uncertainty"};
   static const char *epipole_fields[] = {"image1", "image2"};
   static const char *residual_fields[] = {"algebraic", "symmetric",
                                           "sampson"};
@@ -175,6 +269,7 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
   mxSetField(info, 0, "residuals", res);
   set_robust_fields(info, r);
   mxSetField(info, 0, "options", opts);
+  mxSetField(info, 0, "uncertainty", uncertainty_struct(r));
   return info;
 }
 

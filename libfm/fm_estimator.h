@@ -244,12 +244,15 @@ FM_API const char *fm_result_warning(const fm_result *self);
  * the covariance of F (9 x 9, row-major F, of the unit-norm F returned, so
  * of rank 7), of each epipole, and for "analytic" of the seven parameters
  * the covariance was propagated from.
- * - analytic (3.8.2): first order through the minimisation, Lambda_p =
- *   sigma^2 A^-1 B A^-1 with A = J^T W J and B = J^T W S W J, J the
- *   Jacobian of the residuals in the 7 parameters of the 36-map
- *   parameterisation (Sect. 3.4.2), W the matches' weights and S the
- *   covariance of each match's residuals for unit noise; for the Sampson
- *   and reprojection criteria this is the review's (2 C / (n - 7)) H^-1.
+ * - analytic (3.8.2): first order through the minimisation by the
+ *   implicit function theorem, Lambda_p = A^-1 B Lambda_x B^T A^-T, with
+ *   phi = dC/dp / 2 = 0 at the minimum of the criterion C over the 7
+ *   parameters p of the 36-map parameterisation (Sect. 3.4.2), A = d phi /
+ *   d p (the Hessian), B = d phi / d x and Lambda_x = sigma^2 I (or the
+ *   given covariances) for the matches x; A and B are the whole
+ *   derivatives, not their Gauss-Newton forms, which give the review's
+ *   (2 C / (n - 7)) H^-1 and miss the sensitivity of matches near an
+ *   epipole.
  *   The criterion is that of method "nonlinear" ("epipolar" for
  *   "iterative-linear", whose fixed point is near its minimiser), of
  *   option "refine" over the inliers of "lmeds" and "ransac", and of

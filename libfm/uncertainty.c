@@ -3,14 +3,15 @@
  * the matches through the minimisation of the criterion.
  *
  * F minimises C(p) = sum_i w_i |r_i(x_i, p)|^2 over the 7 parameters p of
- * a map of the 36-map parameterisation (Sect. 3.4.2). The implicit
- * function theorem on dC/dp = 0 with the Gauss-Newton approximation gives
- * Lambda_p = A^-1 B A^-1, A = sum w_i J_i^T J_i and B = sum w_i^2 J_i^T
- * Lambda_{r_i} J_i, J_i = d r_i / d p and Lambda_{r_i} the covariance of
- * match i's residuals, sigma^2 S_i. For the Sampson and reprojection
- * criteria S_i = 1 (a residual is a distance in the metric of the noise)
- * and this is the review's (2 C / (n - 7)) H^-1; the epipolar criterion's
- * two distances share one algebraic residual, so S_i is of rank one. */
+ * a map of the 36-map parameterisation (Sect. 3.4.2), so phi(x, p) =
+ * sum w_i J_i^T r_i = 0 (J_i = d r_i / d p), and the implicit function
+ * theorem gives Lambda_p = A^-1 B Lambda_x B^T A^-T with A = d phi / d p
+ * and B = d phi / d x. Both are taken whole, by central differences of
+ * the analytic gradient: the Gauss-Newton forms A = J^T J and B = J^T
+ * dr/dx, which give the review's (2 C / (n - 7)) H^-1, drop terms in r_i
+ * times the curvature of r_i, and a match near an epipole, where the
+ * residuals bend on the scale of its distance to it, makes those large
+ * (forward motion: 20 % of the trace from one match 10 px from e1). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -113,71 +114,150 @@ static fm_status normalise_problem(const fm_result *r, int criterion,
   return FM_OK;
 }
 
-/* |v|^2 in the metric of a covariance (xx, xy, yy). */
-static double metric_norm2(const double c[3], double v0, double v1)
+/* One match of the problem at the data x (x1, y1, x2, y2): a problem of
+ * one match with match i's covariances. */
+static fmi_problem one_match(const fmi_problem *pb, size_t i, const double x[4])
 {
-  return c[0] * v0 * v0 + 2 * c[1] * v0 * v1 + c[2] * v1 * v1;
-}
-
-/* S_i, the covariance of match i's residuals for unit noise (k x k,
- * row-major). Epipolar: d1 = r / |h|_1 and d2 = r / |g|_2 of one
- * algebraic residual r of variance |h|_1^2 + |g|_2^2. */
-static void residual_covariance(const fmi_problem *pb, const double F[9],
-                                size_t i, int count, double S[4])
-{
-  const double *x1 = &pb->x1[2 * i], *x2 = &pb->x2[2 * i];
-  double c1[3] = {pb->var1, 0, pb->var1}, c2[3] = {pb->var2, 0, pb->var2};
-  double h0, h1, g0, g1, qh, qg, a0, a1;
-  if (count == 1) {
-    S[0] = 1;
-    return;
-  }
+  fmi_problem one = *pb;
+  one.n = 1;
+  one.x1 = x;
+  one.x2 = x + 2;
   if (pb->cov1) {
-    memcpy(c1, &pb->cov1[3 * i], sizeof c1);
-    memcpy(c2, &pb->cov2[3 * i], sizeof c2);
+    one.cov1 = &pb->cov1[3 * i];
+    one.cov2 = &pb->cov2[3 * i];
   }
-  h0 = F[0] * x2[0] + F[3] * x2[1] + F[6];
-  h1 = F[1] * x2[0] + F[4] * x2[1] + F[7];
-  g0 = F[0] * x1[0] + F[1] * x1[1] + F[2];
-  g1 = F[3] * x1[0] + F[4] * x1[1] + F[5];
-  qh = metric_norm2(c1, h0, h1);
-  qg = metric_norm2(c2, g0, g1);
-  a0 = qh > 0 ? 1 / sqrt(qh) : 0;
-  a1 = qg > 0 ? 1 / sqrt(qg) : 0;
-  S[0] = (qh + qg) * a0 * a0;
-  S[1] = S[2] = (qh + qg) * a0 * a1;
-  S[3] = (qh + qg) * a1 * a1;
+  return one;
 }
 
-/* A = sum w J^T J and B = sum w^2 J^T S J over the matches (7 x 7). */
-static void accumulate_normal_matrices(const fm_result *r,
-                                       const fmi_problem *pb,
-                                       const double F[9], const double Jmap[63],
-                                       double A[49], double B[49])
+/* g = J^T r of one match, half the gradient of its squared residuals in
+ * the parameters, J = d r / d F dF / dp. */
+static void match_gradient(const fmi_problem *one, const double F[9],
+                           const double Jmap[63], double g[7])
 {
+  double res[2], grad[18];
+  int a, k, q, count = fmi_criterion_residuals(one, F, 0, res, grad);
+  for (k = 0; k < 7; k++) {
+    g[k] = 0;
+    for (a = 0; a < count; a++)
+      for (q = 0; q < 9; q++)
+        g[k] += res[a] * grad[9 * a + q] * Jmap[7 * q + k];
+  }
+}
+
+/* The data of match i (x1, y1, x2, y2). */
+static void match_data(const fmi_problem *pb, size_t i, double x[4])
+{
+  x[0] = pb->x1[2 * i];
+  x[1] = pb->x1[2 * i + 1];
+  x[2] = pb->x2[2 * i];
+  x[3] = pb->x2[2 * i + 1];
+}
+
+/* phi(p) = sum w_i J_i^T r_i, half the gradient of the criterion. */
+static void criterion_gradient(const fm_result *r, const fmi_problem *pb,
+                               const fmi_map *map, const double p[7],
+                               double phi[7])
+{
+  double F[9], Jmap[63], x[4], g[7];
   size_t i;
-  memset(A, 0, 49 * sizeof *A);
-  memset(B, 0, 49 * sizeof *B);
+  int k;
+  fmi_map_to_F(map, p, F);
+  fmi_map_jacobian(map, p, Jmap);
+  memset(phi, 0, 7 * sizeof *phi);
   for (i = 0; i < pb->n; i++) {
-    double w = fmi_result_weight(r, i), res[2], grad[18], J[2][7], S[4];
-    int count, a, b, k, q;
+    double w = fmi_result_weight(r, i);
+    fmi_problem one;
     if (w == 0)
       continue;
-    count = fmi_criterion_residuals(pb, F, i, res, grad);
-    for (a = 0; a < count; a++)
-      for (k = 0; k < 7; k++) {
-        J[a][k] = 0;
-        for (q = 0; q < 9; q++)
-          J[a][k] += grad[9 * a + q] * Jmap[7 * q + k];
-      }
-    residual_covariance(pb, F, i, count, S);
+    match_data(pb, i, x);
+    one = one_match(pb, i, x);
+    match_gradient(&one, F, Jmap, g);
     for (k = 0; k < 7; k++)
-      for (q = 0; q < 7; q++)
-        for (a = 0; a < count; a++) {
-          A[7 * k + q] += w * J[a][k] * J[a][q];
-          for (b = 0; b < count; b++)
-            B[7 * k + q] += w * w * J[a][k] * S[2 * a + b] * J[b][q];
+      phi[k] += w * g[k];
+  }
+}
+
+/* Central differences of the analytic gradients: the steps are far above
+ * its rounding errors and far below the scale on which it bends (the
+ * coordinates are normalised, the parameters of order one or more). */
+#define FMI_STEP 1e-6
+
+/* A = d phi / d p, symmetrised (the Hessian of the criterion over 2). */
+static void criterion_hessian(const fm_result *r, const fmi_problem *pb,
+                              const fmi_map *map, const double p[7],
+                              double A[49])
+{
+  double plus[7], minus[7], q[7];
+  int j, k;
+  for (k = 0; k < 7; k++) {
+    double h = FMI_STEP * fmax(1, fabs(p[k]));
+    memcpy(q, p, sizeof q);
+    q[k] = p[k] + h;
+    criterion_gradient(r, pb, map, q, plus);
+    q[k] = p[k] - h;
+    criterion_gradient(r, pb, map, q, minus);
+    for (j = 0; j < 7; j++)
+      A[7 * j + k] = (plus[j] - minus[j]) / (2 * h);
+  }
+  for (j = 0; j < 7; j++)
+    for (k = 0; k < j; k++)
+      A[7 * j + k] = A[7 * k + j] = 0.5 * (A[7 * j + k] + A[7 * k + j]);
+}
+
+/* The covariance (xx, xy, yy) of the two points of match i for unit noise
+ * in the problem's coordinates. */
+static void match_covariances(const fmi_problem *pb, size_t i, double c[2][3])
+{
+  if (pb->cov1) {
+    memcpy(c[0], &pb->cov1[3 * i], sizeof c[0]);
+    memcpy(c[1], &pb->cov2[3 * i], sizeof c[1]);
+    return;
+  }
+  c[0][0] = c[0][2] = pb->var1;
+  c[1][0] = c[1][2] = pb->var2;
+  c[0][1] = c[1][1] = 0;
+}
+
+/* M = sum B_i Lambda_i B_i^T with B_i = d phi / d x_i (7 x 4) the
+ * sensitivity of the gradient to the data of match i. */
+static void data_sensitivity(const fm_result *r, const fmi_problem *pb,
+                             const fmi_map *map, const double p[7],
+                             double M[49])
+{
+  double F[9], Jmap[63];
+  size_t i;
+  fmi_map_to_F(map, p, F);
+  fmi_map_jacobian(map, p, Jmap);
+  memset(M, 0, 49 * sizeof *M);
+  for (i = 0; i < pb->n; i++) {
+    double w = fmi_result_weight(r, i), x[4], B[7][4], c[2][3];
+    int j, k, col;
+    if (w == 0)
+      continue;
+    for (col = 0; col < 4; col++) {
+      double plus[7], minus[7], saved;
+      fmi_problem one;
+      match_data(pb, i, x);
+      saved = x[col];
+      one = one_match(pb, i, x);
+      x[col] = saved + FMI_STEP;
+      match_gradient(&one, F, Jmap, plus);
+      x[col] = saved - FMI_STEP;
+      match_gradient(&one, F, Jmap, minus);
+      for (k = 0; k < 7; k++)
+        B[k][col] = w * (plus[k] - minus[k]) / (2 * FMI_STEP);
+    }
+    match_covariances(pb, i, c);
+    for (j = 0; j < 7; j++)
+      for (k = 0; k < 7; k++) {
+        int img;
+        for (img = 0; img < 2; img++) {
+          const double *bj = &B[j][2 * img], *bk = &B[k][2 * img];
+          const double *ci = c[img];
+          M[7 * j + k] += bj[0] * (ci[0] * bk[0] + ci[1] * bk[1]) +
+                          bj[1] * (ci[1] * bk[0] + ci[2] * bk[1]);
         }
+      }
   }
 }
 
@@ -314,7 +394,8 @@ static fm_status propagate(const fm_result *r, const normalised_problem *np,
     return FM_EDEGENERATE;
   fmi_map_to_F(&u->map, p, Fm);
   fmi_map_jacobian(&u->map, p, Jmap);
-  accumulate_normal_matrices(r, &np->pb, Fm, Jmap, A, B);
+  criterion_hessian(r, &np->pb, &u->map, p, A);
+  data_sensitivity(r, &np->pb, &u->map, p, B);
   if (spd_inverse7(A, Ainv) != FM_OK)
     return FM_EDEGENERATE;
   product3(7, Ainv, B, Ainv, u->cov_p);

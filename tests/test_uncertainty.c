@@ -54,38 +54,80 @@ static double trace(const double *c, int m)
   return t;
 }
 
-/* Forward motion, epipoles inside the images: the analytical covariance
- * within 10 % of 3000 statistical runs in the trace of F's and of each
- * epipole's (small noise, where first order holds). */
+/* The analytical and statistical covariances of F and of the epipoles of
+ * a forward-motion scene (epipoles inside the images); cov, when not
+ * NULL, the covariance of every point. */
+static void compare_kinds(const scene *s, const double *cov, double ratio[3])
+{
+  fm_result *r[2] = {NULL, NULL};
+  double C[2][81], e[2][2][4];
+  int k, image;
+  for (k = 0; k < 2; k++) {
+    fm_estimator *est = uncertainty_estimator(
+        "nonlinear", k == 0 ? "analytic" : "statistical", 3000, 2);
+    CHECK_STATUS(fm_estimate_weighted(est, s->n, s->x1, s->x2, cov, cov,
+                                      &r[k]), FM_OK);
+    fm_estimator_free(est);
+    if (!r[k])
+      break;
+    CHECK_STATUS(fm_result_get_F_covariance(r[k], C[k], NULL), FM_OK);
+    for (image = 1; image <= 2; image++)
+      CHECK_STATUS(fm_result_get_epipole_covariance(r[k], image,
+                                                    e[k][image - 1]), FM_OK);
+  }
+  ratio[0] = ratio[1] = ratio[2] = 0;
+  if (r[0] && r[1]) {
+    ratio[0] = trace(C[0], 9) / trace(C[1], 9);
+    ratio[1] = trace(e[0][0], 2) / trace(e[1][0], 2);
+    ratio[2] = trace(e[0][1], 2) / trace(e[1][1], 2);
+    CHECK(strcmp(fm_result_uncertainty(r[0]), "analytic") == 0);
+    CHECK(strcmp(fm_result_uncertainty(r[1]), "statistical") == 0);
+    CHECK(fm_result_uncertainty_failures(r[1]) == 0);
+    CHECK(fm_result_uncertainty_runs(r[1]) == 3000);
+    CHECK(fm_result_uncertainty_runs(r[0]) == 0);
+  }
+  fm_result_free(r[0]);
+  fm_result_free(r[1]);
+}
+
+/* The analytical covariance within 10 % of 3000 statistical runs in the
+ * trace of F's and of each epipole's, at small noise where first order
+ * holds; sigma is estimated with p = 7, near the true one. */
 static void test_analytic_matches_statistical(void)
 {
   static scene s;
-  fm_result *a, *m;
-  double Ca[81], Cm[81], ea[4], em[4];
-  int image;
+  double ratio[3];
+  fm_result *r;
+  int k;
   CHECK(make_scene(&s, SCENE_FORWARD, 100, 0.1, 0, 7));
-  a = estimate_uncertainty("nonlinear", "analytic", 0, &s);
-  m = estimate_uncertainty("nonlinear", "statistical", 3000, &s);
-  CHECK(a && m);
-  if (!a || !m)
-    goto done;
-  CHECK(strcmp(fm_result_uncertainty(a), "analytic") == 0);
-  CHECK(strcmp(fm_result_uncertainty(m), "statistical") == 0);
-  CHECK_STATUS(fm_result_get_F_covariance(a, Ca, NULL), FM_OK);
-  CHECK_STATUS(fm_result_get_F_covariance(m, Cm, NULL), FM_OK);
-  CHECK_NEAR(trace(Ca, 9) / trace(Cm, 9), 1, 0.1);
-  for (image = 1; image <= 2; image++) {
-    CHECK_STATUS(fm_result_get_epipole_covariance(a, image, ea), FM_OK);
-    CHECK_STATUS(fm_result_get_epipole_covariance(m, image, em), FM_OK);
-    CHECK_NEAR(trace(ea, 2) / trace(em, 2), 1, 0.1);
+  compare_kinds(&s, NULL, ratio);
+  for (k = 0; k < 3; k++)
+    CHECK_NEAR(ratio[k], 1, 0.1);
+  r = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+  CHECK(r && fabs(fm_result_uncertainty_sigma(r) - 0.1) < 0.02);
+  fm_result_free(r);
+}
+
+/* A match 10 px from e1 (the scene of seed 3): its residuals bend on that
+ * scale, and the Gauss-Newton forms of the Hessian and of the data
+ * sensitivity gave 0.73 of F's trace and 0.83 of the epipoles'. Given
+ * point covariances of (1e-3 px)^2 keep the statistical runs to first
+ * order, so that the two must agree. */
+static void test_match_near_epipole(void)
+{
+  static scene s;
+  static double cov[3 * 60];
+  double ratio[3];
+  size_t i;
+  int k;
+  CHECK(make_scene(&s, SCENE_FORWARD, 60, 0.1, 0, 3));
+  for (i = 0; i < 60; i++) {
+    cov[3 * i] = cov[3 * i + 2] = 1e-6;
+    cov[3 * i + 1] = 0;
   }
-  /* sigma is estimated with p = 7: near the true 0.1. */
-  CHECK_NEAR(fm_result_uncertainty_sigma(a), 0.1, 0.02);
-  CHECK(fm_result_uncertainty_failures(m) == 0);
-  CHECK(fm_result_uncertainty_runs(m) == 3000);
-done:
-  fm_result_free(a);
-  fm_result_free(m);
+  compare_kinds(&s, cov, ratio);
+  for (k = 0; k < 3; k++)
+    CHECK_NEAR(ratio[k], 1, 0.1);
 }
 
 /* Whether the true epipole lies in the estimated p-ellipse. */
@@ -340,6 +382,7 @@ static void test_bad_arguments(void)
 int main(void)
 {
   test_analytic_matches_statistical();
+  test_match_near_epipole();
   test_coverage();
   test_epipole_at_infinity();
   test_threads_independence();

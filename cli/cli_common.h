@@ -118,5 +118,8 @@ int cli_close_output(const char *prog, FILE *f, const char *name);
  * and the --verbose lines of the epipoles' 95 % ellipses (none without). */
 void cli_json_uncertainty(FILE *out, const fm_result *r);
 void cli_print_uncertainty(FILE *out, const fm_result *r);
+/* With uncertainty statistical and err a terminal, a progress line of the
+ * runs on err. */
+void cli_uncertainty_progress(fm_estimator *e, FILE *err);
 
 #endif /* FM_CLI_COMMON_H */

@@ -1,6 +1,10 @@
 /* The uncertainty of a result (option uncertainty, Sect. 3.8) in the
- * fmatrix outputs: the JSON member and the verbose lines. */
+ * fmatrix outputs: the JSON member and the verbose lines, and a progress
+ * line for the statistical runs. */
+#define _POSIX_C_SOURCE 200112L
 #include <math.h>
+#include <string.h>
+#include <unistd.h>
 
 #include "cli_common.h"
 
@@ -107,4 +111,24 @@ void cli_print_uncertainty(FILE *out, const fm_result *r)
               "homogeneous covariance in --json)\n", image,
               status_name(fm_result_epipole_status(r, image)));
   }
+}
+
+/* "\rfmatrix: uncertainty statistical: K of N runs", the line ended with
+ * the last run. */
+static void show_progress(void *user, long long done, long long total)
+{
+  FILE *out = user;
+  fprintf(out, "\r%s: uncertainty statistical: %lld of %lld runs", "fmatrix",
+          done, total);
+  if (done == total)
+    fputc('\n', out);
+  fflush(out);
+}
+
+void cli_uncertainty_progress(fm_estimator *e, FILE *err)
+{
+  char kind[32];
+  if (fm_estimator_get_string(e, "uncertainty", kind, sizeof kind) == FM_OK &&
+      strcmp(kind, "statistical") == 0 && isatty(fileno(err)))
+    fm_estimator_set_progress(e, show_progress, err);
 }

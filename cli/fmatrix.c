@@ -409,6 +409,7 @@ static int run(fm_estimator *e, const run_options *opts)
     cli_matches_free(&m);
     return CLI_EXIT_INPUT;
   }
+  cli_uncertainty_progress(e, stderr);
   start = seconds_now();
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {

@@ -499,6 +499,8 @@ fm_status fm_estimate_weighted(fm_estimator *self, size_t n, const double *x1,
     return FM_EINVAL;
   memcpy(run.options, self->options, sizeof run.options);
   run.message[0] = '\0';
+  run.progress = self->progress;
+  run.progress_user = self->progress_user;
   status = estimate(&run, n, x1, x2, cov1, cov2, result);
   fmi_estimate_message_keep(self, run.message);
   return status;

@@ -87,6 +87,16 @@ const char *fm_estimator_message(const fm_estimator *self)
   return self->message;
 }
 
+fm_status fm_estimator_set_progress(fm_estimator *self,
+                                    fm_progress_fn progress, void *user)
+{
+  if (!self)
+    return FM_EINVAL;
+  self->progress = progress;
+  self->progress_user = user;
+  return FM_OK;
+}
+
 /* Before a setter: its message replaces every earlier one. */
 static void clear_message(fm_estimator *self)
 {

@@ -278,6 +278,15 @@ typedef enum fm_epipole_status {
                                    covariance is meaningful */
   FM_EPIPOLE_AT_INFINITY = 2    /* the epipole is a direction (e[2] = 0) */
 } fm_epipole_status;
+/* A function fm_estimate calls, from the calling thread, as the runs of
+ * uncertainty "statistical" progress: done of total runs made (at most
+ * about a hundred calls, the last with done = total). */
+typedef void (*fm_progress_fn)(void *user, long long done, long long total);
+/* Installs (or with NULL removes) the progress function of self; copies
+ * made by fm_estimator_copy keep it. FM_EINVAL for a NULL self. */
+FM_API fm_status fm_estimator_set_progress(fm_estimator *self,
+                                           fm_progress_fn progress,
+                                           void *user);
 /* "none", "analytic" or "statistical" ("" for a NULL result). */
 FM_API const char *fm_result_uncertainty(const fm_result *self);
 /* The noise level sigma the covariances assume, pixels (1 with given

@@ -162,6 +162,8 @@ typedef struct fmi_refine_report {
 struct fm_estimator {
   fmi_option_value options[FMI_EST_COUNT];
   char message[FMI_MESSAGE_SIZE];
+  fm_progress_fn progress; /* or NULL */
+  void *progress_user;
 };
 
 /* Keeps the message of an fm_estimate call on self for

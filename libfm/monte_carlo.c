@@ -32,10 +32,16 @@ typedef struct mc_plan {
   long long runs;
   double *F, *e1, *e2;    /* per run: 9, 3, 3 values */
   unsigned char *ok;      /* per run */
+  /* Runs done by all threads, which the calling thread reports. */
+  fm_progress_fn progress;
+  void *progress_user;
+  pthread_mutex_t lock;
+  long long done, reported;
 } mc_plan;
 
 typedef struct mc_worker {
-  const mc_plan *plan;
+  mc_plan *plan;
+  int reports;            /* the calling thread's worker */
   long long first, last;
   double *y1, *y2;        /* m x 2 each: the perturbed matches */
 } mc_worker;
@@ -80,18 +86,38 @@ static void run_one(const mc_plan *plan, long long k, double *y1, double *y2)
   fm_result_free(res);
 }
 
+/* One more run done; the calling thread reports every hundredth of them
+ * (and the last it sees). */
+static void count_run(mc_worker *w)
+{
+  mc_plan *plan = w->plan;
+  long long done;
+  if (!plan->progress)
+    return;
+  pthread_mutex_lock(&plan->lock);
+  done = ++plan->done;
+  pthread_mutex_unlock(&plan->lock);
+  if (w->reports && (done - plan->reported >= plan->runs / 100 ||
+                     done == plan->runs)) {
+    plan->reported = done;
+    plan->progress(plan->progress_user, done, plan->runs);
+  }
+}
+
 static void *run_worker(void *arg)
 {
   mc_worker *w = arg;
   long long k;
-  for (k = w->first; k < w->last; k++)
+  for (k = w->first; k < w->last; k++) {
     run_one(w->plan, k, w->y1, w->y2);
+    count_run(w);
+  }
   return NULL;
 }
 
 /* The runs split over threads (a thread that cannot start has its share
  * run by the caller). */
-static fm_status run_all(const mc_plan *plan, int threads)
+static fm_status run_all(mc_plan *plan, int threads)
 {
   mc_worker workers[64];
   pthread_t id[64];
@@ -103,6 +129,7 @@ static fm_status run_all(const mc_plan *plan, int threads)
     threads = (int)plan->runs;
   for (t = 0; t < threads; t++) {
     workers[t].plan = plan;
+    workers[t].reports = t == 0;
     workers[t].first = plan->runs * t / threads;
     workers[t].last = plan->runs * (t + 1) / threads;
     workers[t].y1 = malloc(4 * (plan->m ? plan->m : 1) * sizeof(double));
@@ -120,6 +147,9 @@ static fm_status run_all(const mc_plan *plan, int threads)
       else
         run_worker(&workers[t]);
     }
+    /* The last runs may have ended in other threads. */
+    if (plan->progress && plan->reported < plan->runs)
+      plan->progress(plan->progress_user, plan->runs, plan->runs);
   }
   for (t = 0; t < threads; t++)
     free(workers[t].y1);
@@ -214,6 +244,7 @@ static void plan_estimator(const fm_estimator *self, const fm_result *r,
   run->message[0] = '\0';
   run->options[FMI_EST_UNCERTAINTY].integer = FMI_UNCERTAINTY_NONE;
   run->options[FMI_EST_THREADS].integer = 1;
+  run->progress = NULL;
   if (r->method == FMI_METHOD_LMEDS || r->method == FMI_METHOD_RANSAC) {
     run->options[FMI_EST_METHOD].integer = FMI_METHOD_NONLINEAR;
     run->options[FMI_EST_CRITERION].integer =
@@ -274,6 +305,10 @@ fm_status fmi_uncertainty_statistical(fm_estimator *self, fm_result *r,
   plan.sigma = u->sigma;
   plan.seed = (uint64_t)self->options[FMI_EST_SEED].integer;
   plan.runs = self->options[FMI_EST_UNCERTAINTY_RUNS].integer;
+  plan.progress = self->progress;
+  plan.progress_user = self->progress_user;
+  if (plan.progress && pthread_mutex_init(&plan.lock, NULL) != 0)
+    plan.progress = NULL; /* no reports rather than no covariance */
   status = plan_matches(r, &plan);
   if (status == FM_OK)
     status = allocate_runs(&plan);
@@ -295,6 +330,8 @@ fm_status fmi_uncertainty_statistical(fm_estimator *self, fm_result *r,
     }
   } else
     fmi_message_set(self->message, "out of memory");
+  if (plan.progress)
+    pthread_mutex_destroy(&plan.lock);
   free(plan.x1);
   free(plan.F);
   free(plan.ok);

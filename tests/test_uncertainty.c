@@ -268,6 +268,48 @@ static void test_threads_independence(void)
   CHECK(memcmp(C[0], C[2], sizeof C[0]) != 0);
 }
 
+typedef struct progress_log {
+  long long calls, last, total;
+  int decreased;
+} progress_log;
+
+static void log_progress(void *user, long long done, long long total)
+{
+  progress_log *log = user;
+  if (done < log->last)
+    log->decreased = 1;
+  log->calls++;
+  log->last = done;
+  log->total = total;
+}
+
+/* The progress function: called from the calling thread with growing
+ * counts ending at the total, and it changes no bit of the result. */
+static void test_progress(void)
+{
+  static scene s;
+  double C[2][81];
+  int k;
+  CHECK(make_scene(&s, SCENE_GENERAL, 40, 1, 0, 5));
+  for (k = 0; k < 2; k++) {
+    fm_estimator *e = uncertainty_estimator("nonlinear", "statistical", 250, 2);
+    progress_log log = {0, 0, 0, 0};
+    fm_result *r = NULL;
+    if (k == 1)
+      CHECK_STATUS(fm_estimator_set_progress(e, log_progress, &log), FM_OK);
+    CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_OK);
+    CHECK_STATUS(fm_result_get_F_covariance(r, C[k], NULL), FM_OK);
+    if (k == 1) {
+      CHECK(log.calls >= 2 && log.calls <= 260);
+      CHECK(log.last == 250 && log.total == 250 && !log.decreased);
+    }
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+  CHECK(memcmp(C[0], C[1], sizeof C[0]) == 0);
+  CHECK_STATUS(fm_estimator_set_progress(NULL, log_progress, NULL), FM_EINVAL);
+}
+
 /* ransac: the covariance of the refinement over the inliers, which
  * outliers do not inflate: close to nonlinear's on the clean matches. */
 static void test_robust_on_inliers(void)
@@ -386,6 +428,7 @@ int main(void)
   test_coverage();
   test_epipole_at_infinity();
   test_threads_independence();
+  test_progress();
   test_robust_on_inliers();
   test_refusals();
   test_bad_arguments();

@@ -752,14 +752,14 @@ typedef struct fmi_uncertainty {
   long long runs, failures;
 } fmi_uncertainty;
 
-/* Computes option uncertainty for the finished result r (est: the
- * estimate in normalised coordinates) into r->uncertainty. */
+/* Computes option uncertainty for the finished result r into
+ * r->uncertainty (left NULL for "none"). */
 fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r);
-/* The noise level of the matches of nonzero weight w under r->F[0]: from
- * their Sampson distances with p = 7 degrees of freedom (Sect. 3.8.2);
- * 1 when the matches have covariances (taken as given). NaN when no more
- * than 7 matches carry weight. */
-double fmi_uncertainty_sigma(const fm_result *r, const double *w);
+/* The noise level of the matches of nonzero weight (fmi_result_weight)
+ * under r->F[0]: from their Sampson distances with p = 7 degrees of
+ * freedom (Sect. 3.8.2); 1 when the matches have covariances (taken as
+ * given). NaN when no more than 7 matches carry weight. */
+double fmi_uncertainty_sigma(const fm_result *r);
 /* The weight of match i in the criterion r->F[0] minimises (1 for the
  * methods that weight every match alike). */
 double fmi_result_weight(const fm_result *r, size_t i);

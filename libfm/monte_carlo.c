@@ -115,16 +115,17 @@ static void *run_worker(void *arg)
   return NULL;
 }
 
-/* The runs split over threads (a thread that cannot start has its share
- * run by the caller). */
+/* The runs split over at most FMI_MC_THREADS threads (a thread that
+ * cannot start has its share run by the caller; no split changes a bit). */
+#define FMI_MC_THREADS 64
 static fm_status run_all(mc_plan *plan, int threads)
 {
-  mc_worker workers[64];
-  pthread_t id[64];
-  int t, started[64] = {0};
+  mc_worker workers[FMI_MC_THREADS];
+  pthread_t id[FMI_MC_THREADS];
+  int t, started[FMI_MC_THREADS] = {0};
   fm_status status = FM_OK;
-  if (threads > 64)
-    threads = 64;
+  if (threads > FMI_MC_THREADS)
+    threads = FMI_MC_THREADS;
   if (threads > plan->runs)
     threads = (int)plan->runs;
   for (t = 0; t < threads; t++) {

@@ -11,7 +11,8 @@
  * dr/dx, which give the review's (2 C / (n - 7)) H^-1, drop terms in r_i
  * times the curvature of r_i, and a match near an epipole, where the
  * residuals bend on the scale of its distance to it, makes those large
- * (forward motion: 20 % of the trace from one match 10 px from e1). */
+ * (in a forward motion, a quarter of F's variance from one match 10 px
+ * from e1, at 0.1 px of noise). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,17 +26,17 @@ double fmi_result_weight(const fm_result *r, size_t i)
   return r->inliers ? r->inliers[i] : 1;
 }
 
-double fmi_uncertainty_sigma(const fm_result *r, const double *w)
+double fmi_uncertainty_sigma(const fm_result *r)
 {
   double sum = 0, count = 0;
   size_t i;
   for (i = 0; i < r->n; i++) {
-    double d;
-    if (w[i] == 0)
+    double d, w = fmi_result_weight(r, i);
+    if (w == 0)
       continue;
     d = fmi_sampson(r->F[0], &r->x1[2 * i], &r->x2[2 * i]);
-    sum += w[i] * d * d;
-    count += w[i];
+    sum += w * d * d;
+    count += w;
   }
   if (!(count > 7))
     return NAN;
@@ -378,7 +379,7 @@ static void propagate_to_F(const double D[63], const double cov_p[49],
 static fm_status propagate(const fm_result *r, const normalised_problem *np,
                            double sigma, fmi_uncertainty *u)
 {
-  double inv[9], invt[9], Fn[9], p[7], Fm[9], Jmap[63], A[49], B[49];
+  double inv[9], invt[9], Fn[9], p[7], Fm[9], Jmap[63], A[49], M[49];
   double Ainv[49], D[63];
   int k;
   if (fmi_inverse3(np->T1, inv) != FM_OK)
@@ -395,10 +396,10 @@ static fm_status propagate(const fm_result *r, const normalised_problem *np,
   fmi_map_to_F(&u->map, p, Fm);
   fmi_map_jacobian(&u->map, p, Jmap);
   criterion_hessian(r, &np->pb, &u->map, p, A);
-  data_sensitivity(r, &np->pb, &u->map, p, B);
+  data_sensitivity(r, &np->pb, &u->map, p, M);
   if (spd_inverse7(A, Ainv) != FM_OK)
     return FM_EDEGENERATE;
-  product3(7, Ainv, B, Ainv, u->cov_p);
+  product3(7, Ainv, M, Ainv, u->cov_p); /* A is symmetric */
   for (k = 0; k < 49; k++)
     u->cov_p[k] *= sigma * sigma;
   u->has_parameters = 1;
@@ -434,19 +435,10 @@ static fm_status analytic(fm_estimator *self, fm_result *r,
   return status;
 }
 
-static fm_status check_weighted_count(fm_estimator *self, fm_result *r,
-                                      fmi_uncertainty *u)
+static fm_status estimate_sigma(fm_estimator *self, const fm_result *r,
+                                fmi_uncertainty *u)
 {
-  double *w = malloc((r->n ? r->n : 1) * sizeof *w);
-  size_t i;
-  if (!w) {
-    fmi_message_set(self->message, "out of memory");
-    return FM_ENOMEM;
-  }
-  for (i = 0; i < r->n; i++)
-    w[i] = fmi_result_weight(r, i);
-  u->sigma = fmi_uncertainty_sigma(r, w);
-  free(w);
+  u->sigma = fmi_uncertainty_sigma(r);
   if (u->sigma != u->sigma) {
     fmi_message_set(self->message, "the uncertainty of F needs more than 7 "
                     "matches (inliers) with weight: F has 7 degrees of "
@@ -469,7 +461,7 @@ fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r)
     return FM_ENOMEM;
   }
   u->kind = kind;
-  status = check_weighted_count(self, r, u);
+  status = estimate_sigma(self, r, u);
   if (status == FM_OK)
     status = kind == FMI_UNCERTAINTY_ANALYTIC
                  ? analytic(self, r, u)

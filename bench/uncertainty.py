@@ -12,6 +12,8 @@ nonlinear (Sampson) with uncertainty analytic:
   - cov_emp:  the trace of the empirical covariance of those estimates
               (unit norm, sign of the true F);
   - an/emp:   the mean analytic trace over the draws, divided by cov_emp;
+  - med/emp:  the same with the median analytic trace (robust to the few
+              draws whose geometry makes the first order blow up);
   - an/stat:  on the first draw, the analytic trace over that of the
               statistical method with RUNS runs (default 2000), and the
               same ratio for the major and minor semi-axes of each
@@ -244,7 +246,9 @@ def config(lib, forward, n, sigma, draws, runs):
     emp = sum(sq[i][i] / count - mean[i] * mean[i] for i in range(9)) * count / (count - 1)
     lib.lib.fm_estimator_free(ana)
     lib.lib.fm_estimator_free(stat)
+    med = sorted(an_traces)[len(an_traces) // 2]
     return dict(count=count, emp=emp, an_emp=sum(an_traces) / len(an_traces) / emp,
+                med_emp=med / emp,
                 ratios=ratios, cov1=cov1, cov2=cov2, band=band / count,
                 hom=[h / count for h in hom])
 
@@ -267,17 +271,17 @@ def main():
     runs = int(sys.argv[3]) if len(sys.argv) > 3 else 2000
     print("draws %d, statistical runs %d; method nonlinear (sampson), "
           "uncertainty analytic\n" % (draws, runs))
-    print("| scene | n | sigma | cov_emp | an/emp | an/stat | e1 axes an/stat "
+    print("| scene | n | sigma | cov_emp | an/emp | med/emp | an/stat | e1 axes an/stat "
           "| e2 axes an/stat | cov e1 | cov e2 | hom e1 | hom e2 | band |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for forward in (False, True):
         for n in (20, 50, 200):
             for sigma in (0.5, 1, 2):
                 c = config(lib, forward, n, sigma, draws, runs)
                 rt = c["ratios"] or [float("nan"), None, None]
-                print("| %s | %d | %g | %.3g | %.3f | %.3f | %s | %s | %s | %s | %.1f %% | %.1f %% | %.1f %% |" % (
+                print("| %s | %d | %g | %.3g | %.3f | %.3f | %.3f | %s | %s | %s | %s | %.1f %% | %.1f %% | %.1f %% |" % (
                     "forward" if forward else "general", n, sigma, c["emp"],
-                    c["an_emp"], rt[0], fmt_axes(rt[1]), fmt_axes(rt[2]),
+                    c["an_emp"], c["med_emp"], rt[0], fmt_axes(rt[1]), fmt_axes(rt[2]),
                     fmt_cov(c["cov1"], c["count"]), fmt_cov(c["cov2"], c["count"]),
                     100 * c["hom"][0], 100 * c["hom"][1], 100 * c["band"]))
                 sys.stdout.flush()

@@ -191,10 +191,11 @@ static int line_covered(const fm_result *r, const double Ftrue[9],
          5.991464547107979;
 }
 
-/* 300 independent noise draws (forward motion, n = 50, sigma = 0.5 px):
- * the true epipoles inside their analytical 95 % ellipses, and the true
- * epipolar line of a point inside its 95 % band, 95 % of the time (the
- * binomial standard deviation is 1.3 %: 90 to 99 % is over 3 of them). */
+/* 300 forward-motion scenes of independent seeds (the same cameras, other
+ * points and noise; n = 50, sigma = 0.5 px): the true epipoles inside
+ * their analytical 95 % ellipses, and the true epipolar line of a point
+ * inside its 95 % band, 95 % of the time (the binomial standard deviation
+ * is 1.3 %: 90 to 99 % is over 3 of them). */
 static void test_coverage(void)
 {
   static scene s;

@@ -433,8 +433,14 @@ int cli_check_options_read(const char *prog, const fm_estimator *e,
   for (i = 0; i < count; i++) {
     const char *name = fm_options_name(FM_TABLE_ESTIMATOR, i);
     char readers[256];
-    if (!given[i] || fm_options_read_by(name, method) != 0)
+    if (!given[i] || fm_estimator_reads(e, name) != 0)
       continue;
+    if (!fm_options_methods(FM_TABLE_ESTIMATOR, i)[0]) {
+      /* Every method reads it, given the right other settings. */
+      cli_error(prog, "option --%s is not read with these settings (see its "
+                "help: fmatrix --help)", name);
+      return 0;
+    }
     methods_text(fm_options_methods(FM_TABLE_ESTIMATOR, i), readers,
                  sizeof readers);
     cli_error(prog, "option --%s is not read by method %s, only by %s "
@@ -544,7 +550,10 @@ FILE *cli_open_output(const char *prog, const char *path)
 
 int cli_close_output(const char *prog, FILE *f, const char *name)
 {
-  int failed_before = ferror(f) != 0;
+  /* A write that failed before (a full buffer flushed on the way) left its
+   * reason in errno, unless a later call replaced it: isatty's ENOTTY is
+   * the one such call the tools make. */
+  int earlier = errno, failed_before = ferror(f) != 0;
   errno = 0;
   if (fclose(f) != 0) {
     cli_error(prog, "%s: cannot write: %s", name,
@@ -552,7 +561,9 @@ int cli_close_output(const char *prog, FILE *f, const char *name)
     return 0;
   }
   if (failed_before) {
-    cli_error(prog, "%s: cannot write: write error", name);
+    cli_error(prog, "%s: cannot write: %s", name,
+              earlier && earlier != ENOTTY ? strerror(earlier)
+                                           : "write error");
     return 0;
   }
   return 1;

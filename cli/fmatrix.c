@@ -211,6 +211,7 @@ static void print_summary(FILE *out, const fm_result *r)
     for (k = 1; k < 3; k++)
       print_inlier_residuals(out, r, (fm_distance)k);
   }
+  cli_print_uncertainty(out, r);
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */
@@ -309,6 +310,7 @@ static int run(fm_estimator *e, const run_options *opts)
     cli_matches_free(&m);
     return CLI_EXIT_INPUT;
   }
+  cli_uncertainty_progress(e, stderr);
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts->path ? opts->path : "<stdin>",

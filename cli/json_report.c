@@ -83,6 +83,16 @@ static void visit(void *context, const fm_report_item *item)
   case FM_REPORT_MATRIX:
     cli_json_matrix3(w->out, item->values);
     break;
+  case FM_REPORT_SQUARE:
+  case FM_REPORT_F_COVARIANCE:
+    fputc('[', w->out);
+    for (k = 0; k < (item->kind == FM_REPORT_SQUARE ? item->count : 9); k++) {
+      size_t side = item->kind == FM_REPORT_SQUARE ? item->count : 9;
+      fputs(k ? ", " : "", w->out);
+      cli_json_array(w->out, side, item->values + side * k);
+    }
+    fputc(']', w->out);
+    break;
   case FM_REPORT_MATRICES:
     fputc('[', w->out);
     for (k = 0; k < item->count; k++) {

@@ -476,6 +476,8 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
                     "matches are degenerate");
     status = FM_EDEGENERATE;
   }
+  if (status == FM_OK)
+    status = fmi_uncertainty_compute(self, r);
   if (status != FM_OK) {
     fm_result_free(r);
     return status;
@@ -499,6 +501,8 @@ fm_status fm_estimate_weighted(fm_estimator *self, size_t n, const double *x1,
     return FM_EINVAL;
   memcpy(run.options, self->options, sizeof run.options);
   run.message[0] = '\0';
+  run.progress = self->progress;
+  run.progress_user = self->progress_user;
   status = estimate(&run, n, x1, x2, cov1, cov2, result);
   if (status == FM_OK)
     (*result)->seconds = fmi_seconds_now() - start;

@@ -87,6 +87,16 @@ const char *fm_estimator_message(const fm_estimator *self)
   return self->message;
 }
 
+fm_status fm_estimator_set_progress(fm_estimator *self,
+                                    fm_progress_fn progress, void *user)
+{
+  if (!self)
+    return FM_EINVAL;
+  self->progress = progress;
+  self->progress_user = user;
+  return FM_OK;
+}
+
 /* Before a setter: its message replaces every earlier one. */
 static void clear_message(fm_estimator *self)
 {
@@ -96,3 +106,8 @@ static void clear_message(fm_estimator *self)
 
 FMI_DEFINE_OPTION_ACCESSORS(fm_estimator, fm_estimator, FM_TABLE_ESTIMATOR,
                             clear_message)
+
+int fm_estimator_reads(const fm_estimator *self, const char *name)
+{
+  return self && name ? fmi_options_read(self->options, name) : -1;
+}

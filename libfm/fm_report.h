@@ -29,7 +29,11 @@ typedef enum fm_report_kind {
   FM_REPORT_VECTOR = 7,  /* count values (per match: count = n) */
   FM_REPORT_FLAGS = 8,   /* count values, each 0 or 1 */
   FM_REPORT_MATRIX = 9,  /* a 3x3 matrix: values[0..8], row-major */
-  FM_REPORT_MATRICES = 10 /* count 3x3 matrices, 9 count values */
+  FM_REPORT_MATRICES = 10, /* count 3x3 matrices, 9 count values */
+  FM_REPORT_SQUARE = 11,   /* a count-by-count matrix, row-major */
+  /* The 9x9 covariance of F's entries: values[9 a + b] for the entries a
+   * and b of F in row-major order (Octave reorders it to F(:)'s). */
+  FM_REPORT_F_COVARIANCE = 12
 } fm_report_kind;
 
 typedef struct fm_report_item {
@@ -54,7 +58,12 @@ typedef void (*fm_report_visitor)(void *context, const fm_report_item *item);
  * infinity), condition_number, refinement (NULL for the linear methods),
  * residuals (algebraic, symmetric, sampson: mean, rms, max, per_match),
  * inliers, inlier_count, weights, sigma, samples, degenerate_samples,
- * stop_reason, warning, options (every estimator option's value as the
+ * stop_reason, warning, uncertainty (NULL without option uncertainty:
+ * method, sigma, runs, failures, F (covariance, mean: NULL unless
+ * statistical), parameters (covariance, map: NULL unless analytic),
+ * epipoles (image1, image2: status, covariance (NULL unless finite),
+ * homogeneous_covariance, ellipse (probability 0.95, center, axes, angle
+ * in radians; NULL unless finite))), options (every estimator option's value as the
  * estimate read it) and timing (estimate_seconds: the wall-clock time of
  * fm_estimate). Returns FM_EINVAL for a NULL argument and FM_ENOMEM (before
  * any call) when out of memory. */

@@ -63,6 +63,8 @@ enum {
   FMI_EST_DISTANCE,
   FMI_EST_REFINE,
   FMI_EST_SORTED,
+  FMI_EST_UNCERTAINTY,
+  FMI_EST_UNCERTAINTY_RUNS,
   FMI_EST_COUNT
 };
 /* Choices of "method", in table order. */
@@ -84,6 +86,9 @@ enum { FMI_INITIAL_8POINT, FMI_INITIAL_8POINT_FIXED, FMI_INITIAL_RANK2 };
 /* Choices of "normalization", in table order. */
 enum { FMI_NORM_NONE, FMI_NORM_ISOTROPIC, FMI_NORM_AFFINE,
        FMI_NORM_ISOTROPIC_RMS };
+/* Choices of "uncertainty", in table order. */
+enum { FMI_UNCERTAINTY_NONE, FMI_UNCERTAINTY_ANALYTIC,
+       FMI_UNCERTAINTY_STATISTICAL };
 
 /* Order of the synthetic scene's options in its table. */
 enum {
@@ -108,6 +113,9 @@ enum {
 /* The definitions of a table; NULL (and *count = 0) for an unknown one. */
 const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count);
 /* The name of choice number k of a choice option ("" when out of range). */
+/* fm_estimator_reads over stored option values (an estimator's or a
+ * result's). */
+int fmi_options_read(const fmi_option_value *values, const char *name);
 const char *fmi_option_choice_name(const fmi_option_def *def, long long k,
                                    char *buf, size_t size);
 
@@ -163,6 +171,8 @@ typedef struct fmi_refine_report {
 struct fm_estimator {
   fmi_option_value options[FMI_EST_COUNT];
   char message[FMI_MESSAGE_SIZE];
+  fm_progress_fn progress; /* or NULL */
+  void *progress_user;
 };
 
 /* Keeps the message of an fm_estimate call on self for
@@ -196,6 +206,7 @@ struct fm_result {
   /* The options of the estimate, and its wall-clock time (fm_report.h). */
   fmi_option_value options[FMI_EST_COUNT];
   double seconds;
+  struct fmi_uncertainty *uncertainty; /* option uncertainty, or NULL */
 };
 
 /* A monotonic clock, in seconds (NaN without one; report.c). */
@@ -738,5 +749,46 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
 /* est's F in the coordinates of T1, T2 instead of est's own, unit norm. */
 fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
                               const double T2[9], double Fn[9]);
+
+/* ---- uncertainty of F and of the epipoles (uncertainty.c, monte_carlo.c,
+ * confidence.c), Sect. 3.8 ------------------------------------------------ */
+
+typedef struct fmi_uncertainty {
+  int kind;                /* FMI_UNCERTAINTY_ANALYTIC or _STATISTICAL */
+  double sigma;            /* the noise level assumed, pixels */
+  double cov_F[81];        /* of the unit-norm F in pixels, row-major */
+  double mean_F[9];        /* statistical: the mean of the aligned runs */
+  int has_parameters;      /* analytic: cov_p and map are set */
+  double cov_p[49];
+  fmi_map map;
+  double cov_e_h[2][9];    /* of the unit homogeneous epipoles e1, e2 */
+  double cov_e[2][4];      /* of their pixel positions (x, y) */
+  int epipole_status[2];   /* FM_EPIPOLE_* */
+  long long runs, failures;
+} fmi_uncertainty;
+
+/* Computes option uncertainty for the finished result r into
+ * r->uncertainty (left NULL for "none"). */
+fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r);
+/* The noise level of the matches of nonzero weight (fmi_result_weight)
+ * under r->F[0]: from their Sampson distances with p = 7 degrees of
+ * freedom (Sect. 3.8.2); 1 when the matches have covariances (taken as
+ * given). NaN when no more than 7 matches carry weight. */
+double fmi_uncertainty_sigma(const fm_result *r);
+/* The weight of match i in the criterion r->F[0] minimises (1 for the
+ * methods that weight every match alike). */
+double fmi_result_weight(const fm_result *r, size_t i);
+/* Statistical covariance, Sect. 3.8.1 (monte_carlo.c). */
+fm_status fmi_uncertainty_statistical(fm_estimator *self, fm_result *r,
+                                      fmi_uncertainty *u);
+/* The epipoles' covariances of u from u->cov_F (first order) and their
+ * statuses (confidence.c). */
+fm_status fmi_epipole_covariances(const fm_result *r, fmi_uncertainty *u);
+/* The status of epipole e (unit, homogeneous) of covariance cov_h. */
+int fmi_epipole_status(const double e[3], const double cov_h[9]);
+/* The pixel covariance of unit homogeneous e from cov_h (NaN at
+ * infinity). */
+void fmi_epipole_pixel_covariance(const double e[3], const double cov_h[9],
+                                  double cov[4]);
 
 #endif /* FM_INTERNAL_H */

@@ -90,6 +90,27 @@ static int in_list(const char *list, const char *name)
   return 0;
 }
 
+int fmi_options_read(const fmi_option_value *values, const char *name)
+{
+  char method[64];
+  int k = fm_options_find(FM_TABLE_ESTIMATOR, name), read;
+  int statistical = values[FMI_EST_UNCERTAINTY].integer ==
+                    FMI_UNCERTAINTY_STATISTICAL;
+  if (k < 0)
+    return -1;
+  fmi_option_choice_name(option_at(FM_TABLE_ESTIMATOR, FMI_EST_METHOD),
+                         values[FMI_EST_METHOD].integer, method,
+                         sizeof method);
+  read = fm_options_read_by(name, method);
+  /* The statistical runs take their number, seed and threads with every
+   * method. */
+  if (k == FMI_EST_UNCERTAINTY_RUNS)
+    return statistical;
+  if (statistical && (k == FMI_EST_SEED || k == FMI_EST_THREADS))
+    return 1;
+  return read;
+}
+
 int fm_options_read_by(const char *name, const char *method)
 {
   const fmi_option_def *def;

@@ -141,6 +141,90 @@ static void robust(const report *rep, const fm_result *r)
   string(rep, "warning", r->warning);
 }
 
+const char *fm_epipole_status_name(fm_epipole_status status)
+{
+  switch (status) {
+  case FM_EPIPOLE_FINITE:
+    return "finite";
+  case FM_EPIPOLE_NEAR_INFINITY:
+    return "near-infinity";
+  case FM_EPIPOLE_AT_INFINITY:
+    return "at-infinity";
+  default:
+    return "none";
+  }
+}
+
+static void null_field(const report *rep, const char *name)
+{
+  emit(rep, FM_REPORT_NULL, name, NULL, 0, 0, NULL);
+}
+
+/* One epipole's status, covariances and 95 % ellipse (Sect. 3.8). */
+static void epipole_uncertainty(const report *rep, const fm_result *r,
+                                const char *name, int image)
+{
+  double c[4], h[9], centre[2], axes[2], angle;
+  begin(rep, name);
+  string(rep, "status",
+         fm_epipole_status_name(fm_result_epipole_status(r, image)));
+  if (fm_result_get_epipole_covariance(r, image, c) == FM_OK)
+    vector(rep, FM_REPORT_SQUARE, "covariance", 2, c);
+  else
+    null_field(rep, "covariance");
+  fm_result_get_epipole_covariance_homogeneous(r, image, h);
+  vector(rep, FM_REPORT_SQUARE, "homogeneous_covariance", 3, h);
+  if (fm_result_epipole_ellipse(r, image, 0.95, centre, axes, &angle) ==
+      FM_OK) {
+    begin(rep, "ellipse");
+    number(rep, "probability", 0.95);
+    vector(rep, FM_REPORT_VECTOR, "center", 2, centre);
+    vector(rep, FM_REPORT_VECTOR, "axes", 2, axes);
+    number(rep, "angle", angle);
+    end(rep);
+  } else {
+    null_field(rep, "ellipse");
+  }
+  end(rep);
+}
+
+/* Option uncertainty (Sect. 3.8): NULL without it. */
+static void uncertainty(const report *rep, const fm_result *r)
+{
+  double cov[81], mean[9], cov_p[49];
+  int map[3];
+  if (fm_result_get_F_covariance(r, cov, mean) != FM_OK) {
+    null_field(rep, "uncertainty");
+    return;
+  }
+  begin(rep, "uncertainty");
+  string(rep, "method", fm_result_uncertainty(r));
+  number(rep, "sigma", fm_result_uncertainty_sigma(r));
+  integer(rep, "runs", fm_result_uncertainty_runs(r));
+  integer(rep, "failures", fm_result_uncertainty_failures(r));
+  begin(rep, "F");
+  vector(rep, FM_REPORT_F_COVARIANCE, "covariance", 81, cov);
+  if (fm_result_uncertainty_runs(r) > 0)
+    vector(rep, FM_REPORT_MATRIX, "mean", 1, mean);
+  else
+    null_field(rep, "mean");
+  end(rep);
+  if (fm_result_get_parameter_covariance(r, cov_p, map) == FM_OK) {
+    const double m[3] = {map[0], map[1], map[2]};
+    begin(rep, "parameters");
+    vector(rep, FM_REPORT_SQUARE, "covariance", 7, cov_p);
+    vector(rep, FM_REPORT_VECTOR, "map", 3, m);
+    end(rep);
+  } else {
+    null_field(rep, "parameters");
+  }
+  begin(rep, "epipoles");
+  epipole_uncertainty(rep, r, "image1", 1);
+  epipole_uncertainty(rep, r, "image2", 2);
+  end(rep);
+  end(rep);
+}
+
 /* Every option as the estimate read it, named with '_' for '-'. */
 static void options(const report *rep, const fm_result *r)
 {
@@ -193,6 +277,7 @@ static void fields(const report *rep, const fm_result *r)
   refinement(rep, r);
   residuals(rep, r);
   robust(rep, r);
+  uncertainty(rep, r);
   options(rep, r);
   begin(rep, "timing");
   number(rep, "estimate_seconds", r->seconds);

@@ -15,6 +15,7 @@ void fm_result_free(fm_result *self)
   free(self->cov2);
   free(self->inliers);
   free(self->weights);
+  free(self->uncertainty);
   free(self);
 }
 
@@ -120,7 +121,7 @@ const char *fm_result_normalization(const fm_result *self)
 
 int fm_result_option_read(const fm_result *self, const char *name)
 {
-  return self ? fm_options_read_by(name, self->method_name) : -1;
+  return self && name ? fmi_options_read(self->options, name) : -1;
 }
 
 const char *fm_result_criterion(const fm_result *self)

@@ -640,14 +640,24 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   return other == FM_ENOMEM ? other : winner;
 }
 
+/* The probability that a 7-match sample of the fit's inliers has 5 or
+ * more on its dominant plane: DEGENSAC's degenerate sample, whose F fits
+ * the plane and whichever two matches off it were drawn. */
+static double plane_sample_share(const ransac_fit *fit)
+{
+  double p = fit->inliers ? (double)fit->on_plane / (double)fit->inliers : 0;
+  double q = 1 - p;
+  return 21 * pow(p, 5) * q * q + 7 * pow(p, 6) * q + pow(p, 7);
+}
+
 /* The band of the next search after one at tau: FMI_BAND_GROWTH times
  * wider, at most cap; 0 when there is none. Once a fit determines F, a
  * wider band can only help when tau was below the band its noise needs
  * (FMI_NOISE_SIGMAS sigma: the search lost true inliers), or when a
- * dominant plane holds half of its inliers or more (then the fit may be
- * the plane's with a few matches off it, tighter than the scene's F);
- * and a band FMI_BAND_REACH times wider than the fit's noise needs could
- * only let outliers in. */
+ * sample of its inliers is more likely than not degenerate for a plane
+ * (then the fit may be the plane's with a few matches off it, tighter than
+ * the scene's F); and a band FMI_BAND_REACH times wider than the fit's
+ * noise needs could only let outliers in. */
 static double next_band(double tau, double cap, const ransac_fit *best)
 {
   double band = fmin(tau * FMI_BAND_GROWTH, cap), needed;
@@ -657,7 +667,7 @@ static double next_band(double tau, double cap, const ransac_fit *best)
     return band;
   needed = FMI_NOISE_SIGMAS * best->sigma;
   if (band > FMI_BAND_REACH * needed ||
-      (tau >= needed && 2 * best->on_plane < best->inliers))
+      (tau >= needed && plane_sample_share(best) < 0.5))
     return 0;
   return band;
 }

@@ -53,7 +53,8 @@ int main(void)
       "version", "convention", "method", "normalization", "seed", "n", "F",
       "solutions", "epipoles", "condition_number", "refinement", "residuals",
       "inliers", "inlier_count", "weights", "sigma", "samples",
-      "degenerate_samples", "stop_reason", "warning", "options", "timing"};
+      "degenerate_samples", "stop_reason", "warning", "uncertainty", "options",
+      "timing"};
   fm_synth *s = fm_synth_new();
   fm_estimator *e = fm_estimator_new();
   double x1[100], x2[100];

@@ -44,8 +44,22 @@
 %   (subsamples drawn, and those rejected as degenerate), stop_reason (why
 %   the sampling stopped, '' without sampling), warning ('' or why F may be
 %   wrong although it was computed), options (every option as the
-%   estimate read it, '-' written '_': enforce_rank2) and timing
-%   (.estimate_seconds).
+%   estimate read it, '-' written '_': enforce_rank2), uncertainty ([]
+%   unless option Uncertainty is analytic or statistical; below) and
+%   timing (.estimate_seconds).
+%   info.uncertainty: method, sigma (the noise level assumed, pixels), runs
+%   and failures (statistical), F.covariance (9-by-9, of F(:), Octave's
+%   column order, for the unit-norm F; rank 7; fmatrix --json writes it in
+%   F's row order) and F.mean (statistical: the mean of the runs; [] else),
+%   parameters.covariance (analytic: 7-by-7, of the 36-map parameters of
+%   Sect. 3.4.2 in normalised coordinates) and parameters.map ([i0 j0
+%   fixed], 0-based), and epipoles.image1 and .image2, each with status
+%   ('finite', 'near-infinity' when its 95 % confidence region reaches the
+%   line at infinity, 'at-infinity'), covariance (2-by-2, pixels^2; []
+%   unless finite), homogeneous_covariance (3-by-3, of the unit epipole)
+%   and ellipse (95 %: probability, center, axes, angle in radians; []
+%   unless finite). fm_plot_epipolar draws the ellipses and
+%   fm_epipolar_band the band of a point.
 %
 % OPTIONS
 %   Names are those of libfm's options table (fm_options), matched ignoring
@@ -105,8 +119,8 @@
 %                   re-choose the map when its quality falls below this
 %                   share of the best map's; 0 never switches.
 %   seed            [0, 9007199254740991] (default 0)
-%                   seed of the random streams of lmeds and ransac; the
-%                   other methods are deterministic.
+%                   seed of the random streams of lmeds, ransac and
+%                   uncertainty statistical; the rest is deterministic.
 %   threads         [0, 1024] (default 1)
 %                   threads lmeds and ransac sample with, 0 for every core;
 %                   the result is bit-identical for every value.
@@ -139,6 +153,15 @@
 %                   at the end (reprojection: maximum likelihood).
 %   sorted          true|false (default false)
 %                   ransac: the matches come best first; sample those first.
+%   uncertainty     none|analytic|statistical (default none)
+%                   covariance of F and the epipoles (Sect. 3.8) in
+%                   info.uncertainty: analytic (first order through the
+%                   minimised criterion; nonlinear, m-estimator, lmeds and
+%                   ransac over their inliers) or statistical (re-estimation
+%                   on perturbed matches; lmeds and ransac re-run their
+%                   refinement on their inliers).
+%   uncertainty-runs [10, 10000000] (default 1000)
+%                   statistical: the number of perturbed re-estimations.
 %
 % ERRORS
 %   The warning fmatrix:notConverged when method nonlinear stops at
@@ -305,3 +328,31 @@ end
 %!error <distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)], 'Method', '8point')
 %!error <only 7 of the 14 matches are distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)])
 %!error id=fmatrix:degenerate fm_estimate (x1, x1 * [1.1 0; 0 0.9] + 3)
+
+%!test
+%! % The uncertainty: F's covariance in F(:) order, tangent to the unit
+%! % sphere at F (F(:) in its null space, which the transposed order fails).
+%! [a1, a2] = fm_synth ('N', 80, 'Sigma', 0.5, 'Seed', 2, 'BaselineX', 0.15, ...
+%!                      'BaselineZ', 1);
+%! [F, ~, info] = fm_estimate (a1, a2, 'Method', 'nonlinear', ...
+%!                             'Uncertainty', 'analytic');
+%! u = info.uncertainty;
+%! assert (u.method, 'analytic');
+%! assert (size (u.F.covariance), [9 9]);
+%! Ft = F';
+%! assert (norm (u.F.covariance * F(:)) < 1e-9 * norm (u.F.covariance));
+%! assert (norm (u.F.covariance * Ft(:)) > 1e-3 * norm (u.F.covariance));
+%! assert (norm (u.F.covariance, 'fro'), norm (u.F.covariance', 'fro'), 0);
+%! assert (u.epipoles.image1.status, 'finite');
+%! assert (size (u.epipoles.image2.covariance), [2 2]);
+%! assert (u.epipoles.image1.ellipse.axes(1) >= u.epipoles.image1.ellipse.axes(2));
+%! assert (u.sigma > 0.3 && u.sigma < 0.7);
+%! [~, ~, info] = fm_estimate (a1, a2, 'Method', 'nonlinear', ...
+%!                             'Uncertainty', 'statistical', 'UncertaintyRuns', 200);
+%! assert (info.uncertainty.runs, 200);
+%! ratio = trace (info.uncertainty.F.covariance) / trace (u.F.covariance);
+%! assert (ratio > 0.7 && ratio < 1.4);
+%! [~, ~, info] = fm_estimate (a1, a2);
+%! assert (isempty (info.uncertainty));
+
+%!error <needs a method that minimises a criterion> fm_estimate (x1, x2, 'Method', '8point', 'Uncertainty', 'analytic')

@@ -58,6 +58,21 @@ static mxArray *flags_array(size_t n, const double *values)
   return a;
 }
 
+/* The covariance of F in the order of F(:) (column-major), Octave's own:
+ * entry (i + 3 j, k + 3 l) is the report's (3 i + j, 3 k + l). */
+static mxArray *F_covariance_array(const double cov[81])
+{
+  mxArray *a = mxCreateDoubleMatrix(9, 9, mxREAL);
+  double *out = mxGetPr(a);
+  int i, j, k, l;
+  for (i = 0; i < 3; i++)
+    for (j = 0; j < 3; j++)
+      for (k = 0; k < 3; k++)
+        for (l = 0; l < 3; l++)
+          out[(i + 3 * j) + 9 * (k + 3 * l)] = cov[9 * (3 * i + j) + 3 * k + l];
+  return a;
+}
+
 static mxArray *item_value(const fm_report_item *item)
 {
   switch (item->kind) {
@@ -69,6 +84,9 @@ static mxArray *item_value(const fm_report_item *item)
   case FM_REPORT_FLAGS: return flags_array(item->count, item->values);
   case FM_REPORT_MATRIX: return fmx_create_matrix(item->values, 3, 3);
   case FM_REPORT_MATRICES: return matrices_array(item->count, item->values);
+  case FM_REPORT_SQUARE:
+    return fmx_create_matrix(item->values, item->count, item->count);
+  case FM_REPORT_F_COVARIANCE: return F_covariance_array(item->values);
   default: return mxCreateDoubleMatrix(0, 0, mxREAL);
   }
 }

@@ -391,11 +391,17 @@ int fmx_check_options_read(const fm_estimator *e, int nrhs,
     mxGetString(prhs[k], user, sizeof user);
     index = find_option(FM_TABLE_ESTIMATOR, user);
     if (index >= 0 &&
-        fm_options_read_by(fm_options_name(FM_TABLE_ESTIMATOR,
-                                           (size_t)index), method) == 0) {
-      snprintf(err->message, sizeof err->message, "option '%s' is not read "
-               "by method %s, only by %s (choose one with 'Method')", user,
-               method, fm_options_methods(FM_TABLE_ESTIMATOR, (size_t)index));
+        fm_estimator_reads(e, fm_options_name(FM_TABLE_ESTIMATOR,
+                                              (size_t)index)) == 0) {
+      const char *readers = fm_options_methods(FM_TABLE_ESTIMATOR,
+                                               (size_t)index);
+      if (!readers[0])
+        snprintf(err->message, sizeof err->message, "option '%s' is not "
+                 "read with these settings (see help fm_estimate)", user);
+      else
+        snprintf(err->message, sizeof err->message, "option '%s' is not "
+                 "read by method %s, only by %s (choose one with 'Method')",
+                 user, method, readers);
       return 0;
     }
   }

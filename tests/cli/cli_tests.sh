@@ -483,6 +483,47 @@ example-outliers)
   expect_err "fmatrix: inliers 142 of 200"
   grep -E 'sampson distance of the inliers \(px\): mean [0-9.]+, rms 0\.[3-6]' err.txt > /dev/null ||
     fail "the inliers' Sampson RMS is not about the noise: $(grep inliers err.txt)" ;;
+uncertainty)
+  # The covariances of F and of the epipoles in the JSON, the ellipses with
+  # --verbose, an epipole at infinity, and the refusal of a linear method.
+  "$fmsynth" --n 100 --sigma 1 --seed 3 --baseline-x 0.15 --baseline-z 1 > m.txt
+  for kind in analytic statistical; do
+    runs=""
+    [ $kind = statistical ] && runs="--uncertainty-runs 50"
+    run "$fmatrix" --json --method nonlinear --uncertainty $kind $runs m.txt
+    expect_code 0
+    for key in "\"uncertainty\": {" "\"method\": \"$kind\"" '"F": {"covariance": [' \
+               '"image1": {"status": "finite", "covariance": [[' \
+               '"image2": {"status": "finite", "covariance": [[' \
+               '"homogeneous_covariance": [[' '"ellipse": {"probability": 0.95'; do
+      grep -qF -- "$key" out.txt || fail "$kind: JSON lacks $key"
+    done
+    awk '{ o += gsub(/[[{]/, "&"); c += gsub(/[]}]/, "&") } END { exit o != c }' out.txt || fail "unbalanced JSON"
+    ! grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' out.txt || fail "non-finite number in JSON"
+  done
+  run "$fmatrix" --verbose --method nonlinear --uncertainty analytic m.txt; expect_code 0
+  expect_err "fmatrix: uncertainty analytic, sigma "
+  expect_err "fmatrix: e1 95 % ellipse: centre ("
+  run "$fmatrix" --json --uncertainty analytic m.txt; expect_code 0
+  grep -qF '"uncertainty": {' out.txt || fail "ransac: no uncertainty"
+  run "$fmatrix" --json m.txt; expect_code 0
+  grep -qF '"uncertainty": null,' out.txt || fail "uncertainty not null by default"
+  "$fmsynth" --n 60 --sigma 1 --seed 3 --baseline-x 1 --baseline-y 0 --baseline-z 0 \
+    --pan 0 --tilt 0 --roll 0 > side.txt
+  run "$fmatrix" --json --method nonlinear --uncertainty analytic side.txt; expect_code 0
+  grep -qE '"image1": \{"status": "(near-infinity|at-infinity)", "covariance": null' out.txt ||
+    fail "sideways: epipole 1 not reported at infinity"
+  run "$fmatrix" --verbose --method nonlinear --uncertainty analytic side.txt; expect_code 0
+  expect_err "no bounded ellipse"
+  run "$fmatrix" --method 8point --uncertainty analytic m.txt; expect_code 2
+  expect_err "uncertainty 'analytic' needs a method that minimises a criterion"
+  run "$fmatrix" --uncertainty-runs 5 m.txt; expect_code 2
+  # The runs are read only by uncertainty statistical, which reads the seed
+  # with every method.
+  run "$fmatrix" --uncertainty-runs 50 m.txt; expect_code 2
+  expect_err "option --uncertainty-runs is not read with these settings"
+  run "$fmatrix" --method 8point --uncertainty statistical --uncertainty-runs 20 --seed 4 m.txt
+  expect_code 0 ;;
 *)
   fail "unknown case" ;;
 esac

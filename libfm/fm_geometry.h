@@ -74,6 +74,35 @@ FM_API fm_status fm_from_motion(const double K1[9], const double K2[9],
  * of largest magnitude positive). FM_EDEGENERATE for F = 0. */
 FM_API fm_status fm_normalize_F(const double F[9], double out[9]);
 
+/* ---- comparing two fundamental matrices, Sect. 4.1 ---------------------- */
+
+/* The review's number of samples, and the most fm_fdiff accepts. */
+#define FM_FDIFF_SAMPLES 50000
+#define FM_FDIFF_MAX_SAMPLES 1000000000LL
+
+/* The distance between two fundamental matrices in pixels, Sect. 4.1
+ * ("Fdiff"), for images 1 and 2 of sizes size1 and size2 ({width,
+ * height}, pixels; an image spans [0, width] x [0, height]). A sample
+ * draws x1 uniformly in image 1, redrawn until its epipolar line F1 x1
+ * crosses image 2, then x2 uniformly on the part of that line inside
+ * image 2, and measures the distances of x2 to F2 x1 and of x1 to
+ * F2^T x2; then the same with F1 and F2 exchanged. `samples` such samples
+ * (the review's N: FM_FDIFF_SAMPLES) give 4 N distances: *mean is their
+ * mean (the measure), *spread their standard deviation and *max the
+ * largest; any output may be NULL. Sample k is drawn from a random stream
+ * of (seed, k) alone, so the measure is symmetric in F1 and F2 to the
+ * last bit and does not depend on the order in which samples are taken.
+ * It is 0 for F2 = lambda F1 and grows with their difference. Neither F
+ * needs rank 2. FM_EINVAL for a NULL or non-finite F, a size that is not
+ * positive and finite, samples outside [1, FM_FDIFF_MAX_SAMPLES] or a
+ * negative seed; FM_EDEGENERATE for F = 0, or when the epipolar lines of
+ * one F hardly ever cross the other image (fewer than one in 10^4 points:
+ * the views do not overlap under it). */
+FM_API fm_status fm_fdiff(const double F1[9], const double F2[9],
+                          const double size1[2], const double size2[2],
+                          long long samples, long long seed, double *mean,
+                          double *spread, double *max);
+
 #ifdef __cplusplus
 }
 #endif

@@ -727,4 +727,14 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
 fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
                               const double T2[9], double Fn[9]);
 
+/* ---- comparing two F (fdiff.c), Sect. 4.1 -------------------------------- */
+
+/* The four distances (pixels) of sample k of fm_fdiff(F1, F2, ...): x1 to
+ * its line in image 1 and x2 to its line in image 2 for the points drawn
+ * under the first matrix of the canonical order, then those drawn under
+ * the second. A pure function of its arguments. */
+fm_status fmi_fdiff_sample(const double F1[9], const double F2[9],
+                           const double size1[2], const double size2[2],
+                           long long seed, long long k, double d[4]);
+
 #endif /* FM_INTERNAL_H */

@@ -391,6 +391,46 @@ robust-json)
   ! grep -F '"inliers": ' out.txt | grep -qF '0' || fail "8point: an outlier in the mask"
   run "$fmatrix" --verbose --method 8point m.txt; expect_code 0
   ! grep -qF "inliers" err.txt || fail "8point: --verbose reports inliers" ;;
+fdiff)
+  # Lines y2 = y1 and y2 = y1 + 2.5: every distance is 2.5 px.
+  fdiff="$bin/fdiff"
+  printf '0 0 0\n0 0 1\n0 -1 0\n' > a.txt
+  printf '# shifted\n0 0 0\n0 0 -2\n0 2 5\n' > b.txt
+  run "$fdiff" --width 640 --height 480 --samples 1000 a.txt b.txt; expect_code 0
+  read -r mean spread max < out.txt
+  awk -v m="$mean" -v s="$spread" -v x="$max" 'BEGIN { exit !(m > 2.4999999 && m < 2.5000001 && s < 1e-6 && x < 2.5000001) }' ||
+    fail "fdiff of shifted rows: $(cat out.txt)"
+  # Symmetric to the last digit, one matrix from stdin, and JSON.
+  run "$fdiff" --width 640 --height 480 --width2 500 b.txt - < a.txt; cp out.txt ba.txt
+  run "$fdiff" --width=640 --height=480 --width2=500 a.txt b.txt
+  cmp -s out.txt ba.txt || fail "fdiff is not symmetric: $(cat out.txt) vs $(cat ba.txt)"
+  run "$fdiff" --json --width 640 --height 480 --seed 3 a.txt b.txt; expect_code 0
+  for key in '"fdiff": 2.5' '"spread": ' '"samples": 50000,' '"seed": 3,' '"size2": [640, 480]'; do
+    grep -qF -- "$key" out.txt || fail "fdiff --json lacks $key: $(cat out.txt)"
+  done
+  # The truth of a synthetic scene against its 8-point estimate.
+  "$fmsynth" --sigma 1 --F true.txt | "$fmatrix" --method 8point > est.txt
+  run "$fdiff" --width 640 --height 480 true.txt est.txt; expect_code 0
+  awk '{ exit !($1 > 0.05 && $1 < 10) }' out.txt || fail "fdiff of an estimate: $(cat out.txt)"
+  # Bad command lines and inputs.
+  run "$fdiff" a.txt b.txt; expect_code 2; expect_err "fdiff: error: the size of image 1 is needed"
+  run "$fdiff" --width 640 --height 0 a.txt b.txt; expect_code 2; expect_err "--height needs a positive number"
+  run "$fdiff" --width 640 --height 480 --samples 1.5 a.txt b.txt; expect_code 2; expect_err "--samples needs an integer"
+  run "$fdiff" --width 640 --height 480 --seed -1 a.txt b.txt; expect_code 2; expect_err "--seed needs an integer"
+  run "$fdiff" --width 640 --height 480 a.txt; expect_code 2; expect_err "two files of F are needed"
+  run "$fdiff" --width 640 --height 480 - - < a.txt; expect_code 2; expect_err "only one of the two"
+  run "$fdiff" --width 640 --height 480 --bogus a.txt b.txt; expect_code 2; expect_err "unknown option '--bogus'"
+  printf '1 2 3\n4 5 6\n' > short.txt
+  run "$fdiff" --width 640 --height 480 a.txt short.txt; expect_code 3; expect_err "fdiff: error: short.txt: 2 rows, but F has 3"
+  printf '1 2 3\n4 nan 6\n7 8 9\n' > nan.txt
+  run "$fdiff" --width 640 --height 480 a.txt nan.txt; expect_code 3; expect_err "fdiff: error: nan.txt:2: "
+  printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
+  run "$fdiff" --width 640 --height 480 a.txt zero.txt; expect_code 1; expect_err "the distance is not defined"
+  expect_no_stdout
+  # Lines y = -1000 never cross image 2.
+  printf '0 0 0\n0 0 1\n0 0 1000\n' > away.txt
+  run "$fdiff" --width 640 --height 480 a.txt away.txt; expect_code 1; expect_err "never cross the other image"
+  run "$fdiff" --width 640 --height 480 a.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
 *)
   fail "unknown case" ;;
 esac

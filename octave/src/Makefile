@@ -9,7 +9,7 @@ FM_LIBDIR := $(shell $(PKG_CONFIG) --variable=libdir fmatrix)
 
 FUNCTIONS := fm_estimate fm_synth fm_epipoles fm_epipolar_lines fm_distances \
              fm_closest_singular fm_from_projections fm_from_motion \
-             fm_options fm_version
+             fm_options fm_version fm_diff
 
 all: check-libfmatrix $(FUNCTIONS:=.mex)
 

@@ -4,7 +4,7 @@ if(FM_LIBM)
   target_link_libraries(fm_cli_common PUBLIC m)
 endif()
 
-foreach(tool fmatrix fmsynth fdiff)
+foreach(tool fmatrix fmsynth fdiff fmscore)
   add_executable(${tool}_tool ${tool}.c)
   # Relative RPATH: the installed tools find the library wherever the
   # prefix is moved.

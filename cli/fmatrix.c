@@ -133,19 +133,16 @@ static void json_epipole(FILE *out, const char *name, const double e[3],
   fprintf(out, "}%s\n", last ? "" : ",");
 }
 
-static const char *const distance_names[] = {"algebraic", "symmetric",
-                                             "sampson"};
-
 static void json_residuals(FILE *out, const fm_result *r)
 {
   size_t n = fm_result_match_count(r);
   double *d = malloc((n ? n : 1) * sizeof *d);
   int k;
   fputs("  \"residuals\": {\n", out);
-  for (k = 0; k < 3; k++) {
+  for (k = 0; k < FM_DISTANCE_COUNT; k++) {
     double mean, rms, max;
     fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
-    fprintf(out, "    \"%s\": {\"mean\": ", distance_names[k]);
+    fprintf(out, "    \"%s\": {\"mean\": ", fm_distance_name((fm_distance)k));
     cli_json_number(out, mean);
     fputs(", \"rms\": ", out);
     cli_json_number(out, rms);
@@ -155,7 +152,7 @@ static void json_residuals(FILE *out, const fm_result *r)
       fputs(", \"per_match\": ", out);
       cli_json_array(out, n, d);
     }
-    fprintf(out, "}%s\n", k < 2 ? "," : "");
+    fprintf(out, "}%s\n", k < FM_DISTANCE_COUNT - 1 ? "," : "");
   }
   fputs("  },\n", out);
   free(d);
@@ -295,11 +292,11 @@ static void print_summary(FILE *out, const fm_result *r)
             fm_result_iterations(r), fm_result_evaluations(r),
             fm_result_map_switches(r), fm_result_initial_cost(r),
             fm_result_cost(r));
-  for (k = 1; k < 3; k++) {
+  for (k = 1; k < FM_DISTANCE_COUNT; k++) {
     double mean, rms, max;
     fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
     fprintf(out, "fmatrix: %s distance (px): mean %.6g, rms %.6g, max %.6g\n",
-            distance_names[k], mean, rms, max);
+            fm_distance_name((fm_distance)k), mean, rms, max);
   }
   if (!isnan(fm_result_sigma(r))) /* a robust method */
     fprintf(out, "fmatrix: inliers %zu of %zu, sigma %.6g px, %lld subsamples "

@@ -84,8 +84,14 @@ typedef enum fm_distance {
   FM_DISTANCE_SYMMETRIC = 1, /* sqrt((d1^2 + d2^2) / 2): d1, d2 the distances
                                 of x1, x2 to their epipolar lines F^T x2 and
                                 F x1 (the RMS of the two, eq. (15)) */
-  FM_DISTANCE_SAMPSON = 2    /* first-order geometric distance, eq. (21) */
+  FM_DISTANCE_SAMPSON = 2,   /* first-order geometric distance, eq. (21) */
+  FM_DISTANCE_MAX_EPIPOLAR = 3 /* max(d1, d2), the larger of the two
+                                  point-line distances: the distance that
+                                  OpenCV's FM_RANSAC compares with its
+                                  threshold */
 } fm_distance;
+/* The number of kinds of distance: they are 0 .. FM_DISTANCE_COUNT - 1. */
+#define FM_DISTANCE_COUNT 4
 
 /* ---- create and destroy ------------------------------------------------ */
 

@@ -49,6 +49,16 @@ FM_API fm_status fm_distances(const double F[9], fm_distance distance,
                               size_t n, const double *x1, const double *x2,
                               double *d);
 
+/* The name of a distance, as every front end writes it: "algebraic",
+ * "symmetric", "sampson", "max-epipolar" ("" for an unknown value). */
+FM_API const char *fm_distance_name(fm_distance distance);
+/* The distance of a name: one of fm_distance_name's, with '_' accepted for
+ * '-', or "epipolar" (the name of the criterion of eq. (15), whose
+ * residuals are the symmetric distance). FM_EINVAL for any other name or
+ * NULL. */
+FM_API fm_status fm_distance_from_name(const char *name,
+                                       fm_distance *distance);
+
 /* The singular matrix closest to A in Frobenius norm (Appendix B): with
  * A = U diag(s1, s2, s3) V^T, out = U diag(s1, s2, 0) V^T. out may be A. */
 FM_API fm_status fm_closest_singular(const double A[9], double out[9]);

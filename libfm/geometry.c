@@ -170,13 +170,59 @@ double fmi_symmetric(const double F[9], const double x1[2], const double x2[2])
   return sqrt(0.5 * sum);
 }
 
+double fmi_max_epipolar(const double F[9], const double x1[2],
+                        const double x2[2])
+{
+  double g[2], h[2], r = match_lines(F, x1, x2, g, h);
+  double ng2 = g[0] * g[0] + g[1] * g[1], nh2 = h[0] * h[0] + h[1] * h[1];
+  /* max(d1, d2) = |r| / min(|h|, |g|) over the lines that are defined. */
+  double least = ng2 > 0 && (nh2 == 0 || ng2 < nh2) ? ng2 : nh2;
+  return least > 0 ? fabs(r) / sqrt(least) : 0;
+}
+
+static const char *const distance_names[FM_DISTANCE_COUNT] = {
+    "algebraic", "symmetric", "sampson", "max-epipolar"};
+
+const char *fm_distance_name(fm_distance distance)
+{
+  return (int)distance >= 0 && (int)distance < FM_DISTANCE_COUNT
+             ? distance_names[distance]
+             : "";
+}
+
+/* a and b equal, with '_' in a standing for '-'. */
+static int same_distance_name(const char *a, const char *b)
+{
+  for (; *a && *b; a++, b++)
+    if (*a != *b && !(*a == '_' && *b == '-'))
+      return 0;
+  return *a == *b;
+}
+
+fm_status fm_distance_from_name(const char *name, fm_distance *distance)
+{
+  int k;
+  if (!name || !distance)
+    return FM_EINVAL;
+  if (strcmp(name, "epipolar") == 0) {
+    *distance = FM_DISTANCE_SYMMETRIC;
+    return FM_OK;
+  }
+  for (k = 0; k < FM_DISTANCE_COUNT; k++)
+    if (same_distance_name(name, distance_names[k])) {
+      *distance = (fm_distance)k;
+      return FM_OK;
+    }
+  return FM_EINVAL;
+}
+
 fm_status fm_distances(const double F[9], fm_distance distance, size_t n,
                        const double *x1, const double *x2, double *d)
 {
   double Fn[9];
   size_t i;
   fm_status status;
-  if (!F || (n > 0 && (!x1 || !x2 || !d)))
+  if (!F || (n > 0 && (!x1 || !x2 || !d)) || !*fm_distance_name(distance))
     return FM_EINVAL;
   status = fm_normalize_F(F, Fn);
   if (status != FM_OK)
@@ -187,7 +233,7 @@ fm_status fm_distances(const double F[9], fm_distance distance, size_t n,
     case FM_DISTANCE_ALGEBRAIC: d[i] = fmi_algebraic(Fn, p1, p2); break;
     case FM_DISTANCE_SYMMETRIC: d[i] = fmi_symmetric(Fn, p1, p2); break;
     case FM_DISTANCE_SAMPSON: d[i] = fmi_sampson(Fn, p1, p2); break;
-    default: return FM_EINVAL;
+    case FM_DISTANCE_MAX_EPIPOLAR: d[i] = fmi_max_epipolar(Fn, p1, p2); break;
     }
   }
   return FM_OK;

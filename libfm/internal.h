@@ -462,6 +462,10 @@ fm_status fmi_refine_iterative(const fmi_problem *pb,
 double fmi_sampson(const double F[9], const double x1[2], const double x2[2]);
 double fmi_symmetric(const double F[9], const double x1[2], const double x2[2]);
 double fmi_algebraic(const double F[9], const double x1[2], const double x2[2]);
+/* max(d1, d2) of one match: its larger distance to an epipolar line (0
+ * when neither line is defined). */
+double fmi_max_epipolar(const double F[9], const double x1[2],
+                        const double x2[2]);
 int fmi_all_finite(size_t count, const double *v);
 /* Scales the homogeneous point e to unit length with the sign rule of
  * fm_epipoles; 0 when it is zero or not finite. */

@@ -57,6 +57,7 @@ static double residual(const fm_result *self, fm_distance d, size_t i)
   switch (d) {
   case FM_DISTANCE_ALGEBRAIC: return fmi_algebraic(self->F[0], p1, p2);
   case FM_DISTANCE_SYMMETRIC: return fmi_symmetric(self->F[0], p1, p2);
+  case FM_DISTANCE_MAX_EPIPOLAR: return fmi_max_epipolar(self->F[0], p1, p2);
   case FM_DISTANCE_SAMPSON: break;
   }
   return fmi_sampson(self->F[0], p1, p2);
@@ -64,8 +65,7 @@ static double residual(const fm_result *self, fm_distance d, size_t i)
 
 static int valid_distance(fm_distance d)
 {
-  return d == FM_DISTANCE_ALGEBRAIC || d == FM_DISTANCE_SYMMETRIC ||
-         d == FM_DISTANCE_SAMPSON;
+  return (int)d >= 0 && (int)d < FM_DISTANCE_COUNT;
 }
 
 fm_status fm_result_get_residuals(const fm_result *self, fm_distance distance,

@@ -7,11 +7,17 @@
 % DESCRIPTION
 %   For n matches (rows of the n-by-2 x1, x2) under F (x2' * F * x1 = 0),
 %   the n-by-1 distances of kind:
-%     'symmetric'  (default) sqrt((d1^2 + d2^2) / 2), d1 the distance of x1
-%                  to its epipolar line F' * x2 and d2 that of x2 to F * x1,
-%                  pixels (the RMS of the two, eq. (15) of the review);
+%     'symmetric'  (default; 'epipolar', the name of the criterion of
+%                  eq. (15), is the same) sqrt((d1^2 + d2^2) / 2), d1 the
+%                  distance of x1 to its epipolar line F' * x2 and d2 that
+%                  of x2 to F * x1, pixels (the RMS of the two);
 %     'sampson'    the first-order geometric distance, eq. (21), pixels;
+%     'max-epipolar'  max(d1, d2), pixels: the distance OpenCV's
+%                  FM_RANSAC compares with its threshold ('max_epipolar'
+%                  is the same, as in fm_estimate's info.residuals);
 %     'algebraic'  x2' * F * x1 with F scaled to unit Frobenius norm.
+%   The names are those of fmatrix --json, fmscore(1) and libfm's
+%   fm_distance_name.
 %
 % OPTIONS
 %   None.
@@ -44,6 +50,9 @@ end
 %! a = fm_distances (10 * F, x1, y2, 'algebraic');
 %! assert (abs (a) > 0);
 %! assert (fm_distances (F, x1, y2, 'algebraic'), a, 1e-15);
+%! assert (fm_distances (F, x1, y2, 'epipolar'), s);
+%! assert (fm_distances (F, x1, y2, 'max-epipolar'), max (d1, 2.5), 1e-9);
+%! assert (fm_distances (F, x1, y2, 'max_epipolar'), max (d1, 2.5), 1e-9);
 
 %!error id=fmatrix:invalidInput fm_distances (eye (3), [1 2], [1 2], 'euclid')
 %!error id=fmatrix:sizeMismatch fm_distances (eye (3), [1 2], [1 2; 3 4])

@@ -33,8 +33,9 @@
 %   lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), refinement (method
 %   nonlinear: criterion, optimizer, termination, iterations, evaluations,
 %   map_switches, initial_cost, cost; [] otherwise), residuals (.algebraic,
-%   .symmetric, .sampson, each with .mean, .rms, .max and .per_match,
-%   pixels but for the algebraic one), and from the robust methods
+%   .symmetric, .sampson, .max_epipolar (max(d1, d2), OpenCV's inlier
+%   test), each with .mean, .rms, .max and .per_match, pixels but for the
+%   algebraic one; see fm_distances), and from the robust methods
 %   inlier_count, weights (n-by-1: 0 or 1 for lmeds and ransac, w(r/sigma)
 %   for m-estimator, 1 for the others), sigma (the inliers' noise level,
 %   pixels; NaN for non-robust methods), samples and degenerate_samples

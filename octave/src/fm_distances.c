@@ -1,17 +1,14 @@
 /* d = fm_distances (F, x1, x2, kind) */
-#include <string.h>
-
 #include "fm_mex.h"
 
 static const char *const fn = "fm_distances";
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-  static const char *const kinds[] = {"algebraic", "symmetric", "sampson"};
   double F[9], *x1, *x2;
   char kind[32] = "symmetric";
   size_t n1, n2;
-  int k, found = -1;
+  fm_distance found;
   fmx_error err;
   fm_status status;
   fmx_check_nargs(fn, nrhs, 3, 4, nlhs, 1, "d = fm_distances (F, x1, x2, kind)");
@@ -22,14 +19,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
   if (nrhs > 3)
     fmx_string(prhs[3], "kind", kind, sizeof kind);
-  for (k = 0; k < 3; k++)
-    if (strcmp(kind, kinds[k]) == 0)
-      found = k;
-  if (found < 0)
-    fmx_fail("invalidInput", "kind must be 'symmetric', 'sampson' or "
-             "'algebraic', not '%s'", kind);
+  if (fm_distance_from_name(kind, &found) != FM_OK)
+    fmx_fail("invalidInput", "kind must be 'symmetric' (or 'epipolar'), "
+             "'sampson', 'max-epipolar' or 'algebraic', not '%s'", kind);
   plhs[0] = mxCreateDoubleMatrix(n1, 1, mxREAL);
-  status = fm_distances(F, (fm_distance)found, n1, x1, x2, mxGetPr(plhs[0]));
+  status = fm_distances(F, found, n1, x1, x2, mxGetPr(plhs[0]));
   if (status != FM_OK) {
     mxDestroyArray(plhs[0]);
     fmx_status_error(&err, status,

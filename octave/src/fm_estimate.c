@@ -116,11 +116,11 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
                                  "warning", "options"};
   static const char *epipole_fields[] = {"image1", "image2"};
   static const char *residual_fields[] = {"algebraic", "symmetric",
-                                          "sampson"};
+                                          "sampson", "max_epipolar"};
   mxArray *info = mxCreateStructMatrix(
       1, 1, (int)(sizeof fields / sizeof *fields), fields);
   mxArray *ep = mxCreateStructMatrix(1, 1, 2, epipole_fields);
-  mxArray *res = mxCreateStructMatrix(1, 1, 3, residual_fields);
+  mxArray *res = mxCreateStructMatrix(1, 1, 4, residual_fields);
   size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
   const char **names = mxMalloc(count * sizeof *names);
   mxArray *opts;
@@ -135,6 +135,8 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
   mxSetField(res, 0, "algebraic", stats_struct(r, FM_DISTANCE_ALGEBRAIC));
   mxSetField(res, 0, "symmetric", stats_struct(r, FM_DISTANCE_SYMMETRIC));
   mxSetField(res, 0, "sampson", stats_struct(r, FM_DISTANCE_SAMPSON));
+  mxSetField(res, 0, "max_epipolar",
+             stats_struct(r, FM_DISTANCE_MAX_EPIPOLAR));
   /* Options by their table names; '-' is not allowed in a field name. */
   opts = mxCreateStructMatrix(1, 1, 0, NULL);
   for (i = 0; i < count; i++) {

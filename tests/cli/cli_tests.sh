@@ -431,6 +431,49 @@ fdiff)
   printf '0 0 0\n0 0 1\n0 0 1000\n' > away.txt
   run "$fdiff" --width 640 --height 480 a.txt away.txt; expect_code 1; expect_err "never cross the other image"
   run "$fdiff" --width 640 --height 480 a.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+fmscore)
+  # A true F scores its noise-free matches at 0; shifted rows score 2.5.
+  fmscore="$bin/fmscore"
+  "$fmsynth" --n 30 --F true.txt > clean.txt
+  run "$fmscore" true.txt clean.txt; expect_code 0
+  [ "$(grep -vc '^#' out.txt)" -eq 30 ] || fail "not one line per match"
+  grep -qF '# per match (x2^T F x1 = 0; pixels but algebraic): algebraic symmetric sampson max-epipolar' out.txt || fail "no header: $(head -1 out.txt)"
+  awk '!/^#/ { for (i = 1; i <= 4; i++) if ($i > 1e-6 || $i < -1e-6) bad = 1 } END { exit bad }' out.txt || fail "true F: nonzero distances"
+  printf '0 0 0\n0 0 -2\n0 2 5\n' > b.txt
+  printf '10 20 30 22.5\n# comment\n100 200 50 202.5\n5 5 5 5\n' > m.txt
+  run "$fmscore" --summary b.txt m.txt; expect_code 0
+  grep -qF 'distance mean rms median max (3 matches; algebraic: of |x2^T F x1|)' out.txt || fail "summary header: $(cat out.txt)"
+  # Two matches on their lines, one 2.5 px off in each image.
+  grep -qE '^max-epipolar 0\.833333 1\.44338 0 2\.5$' out.txt || fail "max-epipolar: $(cat out.txt)"
+  grep -qE '^symmetric 0\.833333 1\.44338 0 2\.5$' out.txt || fail "symmetric: $(cat out.txt)"
+  grep -qE '^sampson 0\.589256 1\.02062 0 1\.76777$' out.txt || fail "sampson: $(cat out.txt)"
+  run "$fmscore" --json b.txt - < m.txt; expect_code 0
+  for key in '"n": 3,' '"max-epipolar": {"mean": 0.83333333333333' '"median": 0,'; do
+    grep -qF -- "$key" out.txt || fail "--json lacks $key: $(cat out.txt)"
+  done
+  grep -qE '"max-epipolar": .*"per_match": \[0, 0, 2\.(5|49999999999999)' out.txt || fail "--json: max-epipolar per match"
+  # The same names as fmatrix --json.
+  run "$fmatrix" --json --method 8point clean.txt; expect_code 0
+  for name in algebraic symmetric sampson max-epipolar; do
+    grep -qF "\"$name\": {\"mean\": " out.txt || fail "fmatrix --json lacks $name"
+  done
+  # Bad command lines and inputs.
+  run "$fmscore"; expect_code 2; expect_err "the file of F is needed"
+  run "$fmscore" - < m.txt; expect_code 2; expect_err "cannot both come from standard input"
+  run "$fmscore" --bogus b.txt m.txt; expect_code 2; expect_err "unknown option '--bogus'"
+  run "$fmscore" b.txt m.txt m.txt; expect_code 2; expect_err "more than one matches file"
+  run "$fmscore" --json=1 b.txt m.txt; expect_code 2; expect_err "takes no value"
+  printf '# nothing\n' > empty.txt
+  run "$fmscore" b.txt empty.txt; expect_code 3; expect_err "fmscore: error: empty.txt: no matches to score"; expect_no_stdout
+  printf '1 2 3\n' > short.txt
+  run "$fmscore" short.txt m.txt; expect_code 3; expect_err "short.txt: 1 rows, but F has 3"
+  printf '1 2 3 4\n4 5\n' > bad.txt
+  run "$fmscore" b.txt bad.txt; expect_code 3; expect_err "fmscore: error: bad.txt:2: "
+  printf '1 2 inf 4\n' > inf.txt
+  run "$fmscore" b.txt inf.txt; expect_code 3; expect_err "fmscore: error: inf.txt:1: "
+  printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
+  run "$fmscore" zero.txt m.txt; expect_code 1; expect_err "F is zero"; expect_no_stdout
+  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
 *)
   fail "unknown case" ;;
 esac

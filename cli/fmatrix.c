@@ -26,7 +26,8 @@ static void usage(FILE *out)
           "  --json      print everything as JSON: F, all solutions, epipoles,\n"
           "              residual statistics and per-match residuals,\n"
           "              condition number, inliers, weights, sigma and the\n"
-          "              sampling counts, options, timing\n"
+          "              sampling counts, GRIC of F and of a homography,\n"
+          "              options, timing\n"
           "  --verbose   also print a summary (method, epipoles, residuals,\n"
           "              inliers) to standard error\n"
           "  --mask FILE write one line per match, in input order: 1 for an\n"
@@ -214,6 +215,21 @@ static void json_robust(FILE *out, const fm_result *r)
   free(weights);
 }
 
+/* The degeneracy diagnosis: GRIC of F and of a homography. */
+static void json_gric(FILE *out, const fm_result *r)
+{
+  double gric_F, gric_H, sigma;
+  fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
+  fputs("  \"gric\": {\"F\": ", out);
+  cli_json_number(out, gric_F);
+  fputs(", \"homography\": ", out);
+  cli_json_number(out, gric_H);
+  fputs(", \"sigma\": ", out);
+  cli_json_number(out, sigma);
+  fprintf(out, ", \"preferred\": \"%s\"},\n",
+          fm_result_prefers_homography(r) ? "homography" : "F");
+}
+
 static void json_options(FILE *out, const fm_estimator *e)
 {
   size_t i, count = fm_options_count(FM_TABLE_ESTIMATOR);
@@ -264,6 +280,7 @@ static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
   json_refinement(out, r);
   json_residuals(out, r);
   json_robust(out, r);
+  json_gric(out, r);
   json_options(out, e);
   fputs("  \"timing\": {\"estimate_seconds\": ", out);
   cli_json_number(out, seconds);
@@ -305,6 +322,13 @@ static void print_summary(FILE *out, const fm_result *r)
             fm_result_degenerate_samples(r),
             fm_result_stop_reason(r)[0] ? ", stopped: " : "",
             fm_result_stop_reason(r));
+  {
+    double gric_F, gric_H, sigma;
+    fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
+    fprintf(out, "fmatrix: GRIC F %.6g, homography %.6g (sigma %.3g px): "
+            "the matches are better explained by %s\n", gric_F, gric_H,
+            sigma, fm_result_prefers_homography(r) ? "a homography" : "F");
+  }
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */

@@ -5,7 +5,7 @@ set(FM_SOURCES correction.c criteria.c estimate.c estimator.c geometry.c
                nlopt_min.c normalize.c options.c options_table.c param.c planar.c
                polynomial.c projection.c rank2.c refine.c result.c rng.c
                robust.c sampler.c score.c search.c sevenpoint.c status.c
-               synth.c fdiff.c)
+               synth.c fdiff.c gric.c)
 
 # One set of objects, built position-independent, for both libraries.
 add_library(fmatrix_objects OBJECT ${FM_SOURCES})

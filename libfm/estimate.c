@@ -475,6 +475,12 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
                     "matches are degenerate");
     status = FM_EDEGENERATE;
   }
+  if (status == FM_OK && fmi_gric_diagnose(r, &est,
+                           (uint64_t)self->options[FMI_EST_SEED].integer) !=
+                           FM_OK) {
+    fmi_message_set(self->message, "out of memory");
+    status = FM_ENOMEM;
+  }
   if (status != FM_OK) {
     fm_result_free(r);
     return status;

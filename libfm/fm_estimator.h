@@ -245,6 +245,26 @@ FM_API long long fm_result_degenerate_samples(const fm_result *self);
 FM_API const char *fm_result_stop_reason(const fm_result *self);
 FM_API const char *fm_result_warning(const fm_result *self);
 
+/* Degeneracy diagnosis (Sect. 5.2), for every method: are the inliers of
+ * the estimate (every match for the non-robust methods) better explained
+ * by one homography H (a scene plane, or a camera that only rotates) than
+ * by F? Both models are scored by Torr's GRIC (1997), sum_i min(e_i^2 /
+ * sigma^2, 2 (4 - d)) + ln(4) d n + ln(4 n) k, with e_i the Sampson
+ * distance in (x1, y1, x2, y2) of match i to F (d = 3, k = 7) or to H
+ * (d = 2, k = 8; H the least-squares homography of the same matches), and
+ * sigma the robust standard deviation of the Sampson distances under F
+ * (1.4826 (1 + 5 / (n - 7)) times their median). The lower score wins.
+ * get_gric writes both scores and sigma (pixels); any output may be NULL;
+ * each is NaN when the models cannot be compared (fewer than 8 inliers, or
+ * no homography through them). prefers_homography is 1 when H scores
+ * lower, and the result then carries a warning (fm_result_warning): F is
+ * poorly determined by such matches. Exact degeneracies (noise-free
+ * coplanar points, a rank-deficient system) fail with FM_EDEGENERATE
+ * before this test. */
+FM_API fm_status fm_result_get_gric(const fm_result *self, double *gric_F,
+                                    double *gric_H, double *sigma);
+FM_API int fm_result_prefers_homography(const fm_result *self);
+
 #ifdef __cplusplus
 }
 #endif

@@ -187,6 +187,8 @@ struct fm_result {
   long long samples, degenerate_samples;
   char stop_reason[64];
   char warning[FMI_MESSAGE_SIZE];
+  /* Model selection between F and a homography (gric.c); NaN: none. */
+  double gric_F, gric_H, gric_sigma;
 };
 
 /* The six option setters and getters of an object type that has members
@@ -730,6 +732,29 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
 /* est's F in the coordinates of T1, T2 instead of est's own, unit norm. */
 fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
                               const double T2[9], double Fn[9]);
+
+/* H (normalised coordinates, u2 = H u1) through the matches idx[0..k-1],
+ * exactly for k = 4, else in the least-squares sense of the DLT; 0 when
+ * they do not determine it (planar.c). */
+int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
+                       double H[9]);
+/* The dominant homography of m by sampling 4 matches (streams of seed),
+ * scored by the marginal loss of image-2 transfer errors up to threshold
+ * (pixels), then refitted to its inliers; *held gets its inlier count.
+ * pool: n indices of room. Returns 0 when none was found (planar.c). */
+int fmi_dominant_homography(const fmi_matches *m, double threshold,
+                            uint64_t seed, size_t *pool, double H[9],
+                            size_t *held);
+
+/* ---- degeneracy diagnosis (gric.c), Sect. 5.2 ---------------------------- */
+
+/* Scores F (est, with the inliers of r) against the least-squares
+ * homography of the same matches by GRIC (Torr 1997): r->gric_F,
+ * r->gric_H and r->gric_sigma, NaN when they cannot be compared (fewer
+ * than 8 inliers, no homography through them); a warning in r when the
+ * homography wins. FM_ENOMEM is the only failure. */
+fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
+                            uint64_t seed);
 
 /* ---- comparing two F (fdiff.c), Sect. 4.1 -------------------------------- */
 

@@ -65,8 +65,8 @@ static int homography_4(const fmi_matches *m, const size_t idx[4],
   return 1;
 }
 
-static int fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
-                          double H[9])
+int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
+                       double H[9])
 {
   double M[81] = {0}, s[9], Vt[81];
   size_t i;
@@ -131,11 +131,9 @@ static void draw_indices(fmi_rng *rng, size_t n, const size_t *from,
   }
 }
 
-/* The dominant homography by sampling 4 matches, then refitted to its
- * inliers; *held gets its inlier count. Returns 0 when none was found. */
-static int dominant_homography(const fmi_matches *m, double threshold,
-                               uint64_t seed, size_t *pool, double H[9],
-                               size_t *held)
+int fmi_dominant_homography(const fmi_matches *m, double threshold,
+                            uint64_t seed, size_t *pool, double H[9],
+                            size_t *held)
 {
   double best = HUGE_VAL, G[9];
   size_t k, outside, count, i;
@@ -146,7 +144,7 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     fmi_rng rng;
     fmi_rng_init(&rng, seed, FMI_PLANE_STREAM + k);
     draw_indices(&rng, m->n, NULL, idx, 4);
-    if (!fit_homography(m, idx, 4, G))
+    if (!fmi_fit_homography(m, idx, 4, G))
       continue;
     score = homography_score(m, G, NULL, m->n, threshold, best, &outside);
     if (score < best) {
@@ -160,7 +158,7 @@ static int dominant_homography(const fmi_matches *m, double threshold,
   for (i = 0, count = 0; i < m->n; i++)
     if (transfer_error2(m, H, i) < threshold * threshold)
       pool[count++] = i;
-  if (count >= 4 && fit_homography(m, pool, count, G) &&
+  if (count >= 4 && fmi_fit_homography(m, pool, count, G) &&
       homography_score(m, G, NULL, m->n, threshold, best, &outside) < best) {
     memcpy(H, G, sizeof G);
     count = m->n - outside;
@@ -203,7 +201,7 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
   fmi_score_config full = *score;
   int found = 0;
   full.sprt_A = 0;
-  if (!dominant_homography(m, transfer, seed, pool, H, &held) ||
+  if (!fmi_dominant_homography(m, transfer, seed, pool, H, &held) ||
       held < least)
     return 0;
   for (i = 0; i < m->n; i++)
@@ -258,7 +256,7 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
     fmi_rng rng;
     fmi_rng_init(&rng, seed, FMI_CHECK_STREAM + k);
     draw_indices(&rng, count, pool, idx, 4);
-    if (!fit_homography(m, idx, 4, G))
+    if (!fmi_fit_homography(m, idx, 4, G))
       continue;
     score = homography_score(m, G, pool, count, band, best, &over);
     if (score < best) {

@@ -255,8 +255,10 @@ FM_API const char *fm_result_warning(const fm_result *self);
  * sigma the robust standard deviation of the Sampson distances under F
  * (1.4826 (1 + 5 / (n - 7)) times their median). The lower score wins.
  * get_gric writes both scores and sigma (pixels); any output may be NULL;
- * each is NaN when the models cannot be compared (fewer than 8 inliers, or
- * no homography through them). prefers_homography is 1 when H scores
+ * the scores are NaN when the models cannot be compared: fewer than 8
+ * inliers, no homography through them, or sigma above 5 % of the points'
+ * spread (such residuals are false matches the method kept, not noise;
+ * sigma is then still given). prefers_homography is 1 when H scores
  * lower, and the result then carries a warning (fm_result_warning): F is
  * poorly determined by such matches. Exact degeneracies (noise-free
  * coplanar points, a rank-deficient system) fail with FM_EDEGENERATE

@@ -113,6 +113,11 @@ static void compare_models(const fmi_matches *sub, const double Fu[9],
   /* Noise below rounding would make every difference look significant. */
   r->gric_sigma = robust_sigma(n, eF, scratch,
                                1e-12 * fmi_matches_scale(sub));
+  /* Residuals beyond any feature matcher's noise are outliers the method
+   * kept (a non-robust method on false matches): they tell nothing about
+   * a plane. */
+  if (r->gric_sigma > FMI_IMPLAUSIBLE_NOISE * fmi_matches_scale(sub))
+    return;
   r->gric_F = gric(n, eF, r->gric_sigma, 3, 7);
   if (fmi_fit_homography(sub, pool, n, H))
     r->gric_H = homography_gric(sub, H, r->gric_sigma, eH);

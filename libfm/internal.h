@@ -751,8 +751,9 @@ int fmi_dominant_homography(const fmi_matches *m, double threshold,
 /* Scores F (est, with the inliers of r) against the least-squares
  * homography of the same matches by GRIC (Torr 1997): r->gric_F,
  * r->gric_H and r->gric_sigma, NaN when they cannot be compared (fewer
- * than 8 inliers, no homography through them); a warning in r when the
- * homography wins. FM_ENOMEM is the only failure. */
+ * than 8 inliers, no homography through them, an implausible noise
+ * level); a warning in r when the homography wins. FM_ENOMEM is the only
+ * failure. */
 fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
                             uint64_t seed);
 

@@ -41,7 +41,13 @@
 %   pixels; NaN for non-robust methods), samples and degenerate_samples
 %   (subsamples drawn, and those rejected as degenerate), stop_reason (why
 %   the sampling stopped, '' without sampling), warning ('' or why F may be
-%   wrong although it was computed), and options.
+%   wrong although it was computed), options, and gric: the degeneracy
+%   diagnosis of every method (Sect. 5.2), Torr's GRIC of F and of a
+%   homography over the inliers (.F, .homography; NaN when they cannot be
+%   compared), the noise level .sigma (pixels) both use, and .preferred,
+%   'homography' when the matches are better explained by one (a plane, a
+%   rotation about the camera centre: then warning says so) and 'F'
+%   otherwise.
 %
 % OPTIONS
 %   Names are those of libfm's options table (fm_options), matched ignoring
@@ -288,3 +294,17 @@ end
 %!error <distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)], 'Method', '8point')
 %!error <only 7 of the 14 matches are distinct> fm_estimate ([x1(1:7,:); x1(1:7,:)], [x2(1:7,:); x2(1:7,:)])
 %!error id=fmatrix:degenerate fm_estimate (x1, x1 * [1.1 0; 0 0.9] + 3)
+
+%!test
+%! % The degeneracy diagnosis: a general scene is F's, a noisy plane a
+%! % homography's, with the warning.
+%! [y1, y2] = fm_synth ('N', 100, 'Sigma', 0.5, 'Seed', 2);
+%! [~, ~, info] = fm_estimate (y1, y2, 'Method', '8point');
+%! assert (info.gric.preferred, 'F');
+%! assert (info.gric.F < info.gric.homography);
+%! assert (info.gric.sigma > 0.2 && info.gric.sigma < 1);
+%! [p1, p2] = fm_synth ('N', 100, 'Sigma', 0.5, 'DepthMin', 5, 'DepthMax', 5.000001);
+%! [~, ~, info] = fm_estimate (p1, p2, 'Method', '8point');
+%! assert (info.gric.preferred, 'homography');
+%! assert (info.gric.homography < info.gric.F);
+%! assert (! isempty (strfind (info.warning, 'homography')));

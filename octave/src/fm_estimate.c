@@ -104,6 +104,22 @@ static void set_robust_fields(mxArray *info, const fm_result *r)
   mxSetField(info, 0, "warning", mxCreateString(fm_result_warning(r)));
 }
 
+/* The degeneracy diagnosis, as in `fmatrix --json`. */
+static mxArray *gric_struct(const fm_result *r)
+{
+  static const char *fields[] = {"F", "homography", "sigma", "preferred"};
+  mxArray *s = mxCreateStructMatrix(1, 1, 4, fields);
+  double gric_F, gric_H, sigma;
+  fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
+  mxSetField(s, 0, "F", mxCreateDoubleScalar(gric_F));
+  mxSetField(s, 0, "homography", mxCreateDoubleScalar(gric_H));
+  mxSetField(s, 0, "sigma", mxCreateDoubleScalar(sigma));
+  mxSetField(s, 0, "preferred",
+             mxCreateString(fm_result_prefers_homography(r) ? "homography"
+                                                            : "F"));
+  return s;
+}
+
 /* The same fields as `fmatrix --json` (the inliers are the second
  * output). */
 static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
@@ -113,7 +129,7 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
                                  "refinement", "residuals", "inlier_count",
                                  "weights", "sigma", "samples",
                                  "degenerate_samples", "stop_reason",
-                                 "warning", "options"};
+                                 "warning", "options", "gric"};
   static const char *epipole_fields[] = {"image1", "image2"};
   static const char *residual_fields[] = {"algebraic", "symmetric",
                                           "sampson", "max_epipolar"};
@@ -177,6 +193,7 @@ static mxArray *info_struct(const fm_estimator *e, const fm_result *r)
   mxSetField(info, 0, "residuals", res);
   set_robust_fields(info, r);
   mxSetField(info, 0, "options", opts);
+  mxSetField(info, 0, "gric", gric_struct(r));
   return info;
 }
 

@@ -474,6 +474,26 @@ fmscore)
   printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
   run "$fmscore" zero.txt m.txt; expect_code 1; expect_err "F is zero"; expect_no_stdout
   run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+gric)
+  # The degeneracy diagnosis in the JSON, the summary and the warning.
+  "$fmsynth" --n 100 --sigma 0.5 --seed 3 > general.txt
+  run "$fmatrix" --json general.txt; expect_code 0
+  grep -qE '"gric": \{"F": [0-9.e+]+, "homography": [0-9.e+]+, "sigma": [0-9.e+-]+, "preferred": "F"\},' out.txt || fail "general: $(grep gric out.txt)"
+  [ ! -s err.txt ] || fail "general: stderr: $(cat err.txt)"
+  "$fmsynth" --n 100 --sigma 0.5 --depth-min 5 --depth-max 5.000001 > plane.txt
+  run "$fmatrix" --json --method 8point plane.txt; expect_code 0
+  grep -qF '"preferred": "homography"}' out.txt || fail "plane: $(grep gric out.txt)"
+  grep -qF '"warning": "the inliers are explained as well by one homography' out.txt || fail "plane: no warning in the JSON"
+  expect_err "fmatrix: warning: plane.txt: the inliers are explained as well by one homography (GRIC "
+  run "$fmatrix" --verbose --method 8point plane.txt; expect_code 0
+  expect_err "the matches are better explained by a homography"
+  run "$fmatrix" --verbose general.txt; expect_code 0
+  expect_err "fmatrix: GRIC F "
+  expect_err "the matches are better explained by F"
+  # Too few matches to compare: null scores, no preference.
+  "$fmsynth" --n 7 --sigma 0.5 --seed 3 > seven.txt
+  run "$fmatrix" --json --method 7point seven.txt; expect_code 0
+  grep -qF '"gric": {"F": null, "homography": null, "sigma": null, "preferred": "F"},' out.txt || fail "7 matches: $(grep gric out.txt)" ;;
 *)
   fail "unknown case" ;;
 esac

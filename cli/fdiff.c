@@ -211,16 +211,24 @@ static int run(const run_options *opts)
   double F[2][9], mean, spread, max;
   fm_status status;
   int k;
-  for (k = 0; k < 2; k++)
+  for (k = 0; k < 2; k++) {
+    double unit[9];
     if (!read_F(opts->paths[k], F[k]))
       return CLI_EXIT_INPUT;
+    if (fm_normalize_F(F[k], unit) != FM_OK) {
+      cli_error(prog, "%s: F is zero: it has no epipolar geometry",
+                strcmp(opts->paths[k], "-") == 0 ? "<stdin>"
+                                                 : opts->paths[k]);
+      return CLI_EXIT_FAILURE;
+    }
+  }
   status = fm_fdiff(F[0], F[1], opts->size1, opts->size2, opts->samples,
                     opts->seed, &mean, &spread, &max);
   if (status != FM_OK) {
     cli_error(prog, "%s", status == FM_EDEGENERATE
-                              ? "the distance is not defined: an F is zero, "
-                                "or the epipolar lines of one F (almost) "
-                                "never cross the other image"
+                              ? "the distance is not defined: the epipolar "
+                                "lines of one F (almost) never cross the "
+                                "other image"
                               : fm_status_string(status));
     return CLI_EXIT_FAILURE;
   }

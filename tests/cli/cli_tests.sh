@@ -425,7 +425,7 @@ fdiff)
   printf '1 2 3\n4 nan 6\n7 8 9\n' > nan.txt
   run "$fdiff" --width 640 --height 480 a.txt nan.txt; expect_code 3; expect_err "fdiff: error: nan.txt:2: "
   printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
-  run "$fdiff" --width 640 --height 480 a.txt zero.txt; expect_code 1; expect_err "the distance is not defined"
+  run "$fdiff" --width 640 --height 480 a.txt zero.txt; expect_code 1; expect_err "fdiff: error: zero.txt: F is zero"
   expect_no_stdout
   # Lines y = -1000 never cross image 2.
   printf '0 0 0\n0 0 1\n0 0 1000\n' > away.txt

@@ -93,23 +93,80 @@ static double homography_gric(const fmi_matches *sub, const double H[9],
   return gric(sub->n, eH, sigma, 2, 8);
 }
 
+/* The homographies are fitted to at most this many matches, evenly spread
+ * over the inliers, so that the fits cost the same whatever n; each is
+ * then scored over every inlier. */
+#define FMI_GRIC_FIT_MATCHES 500
+
+/* A plane wins GRIC only when it holds about four in five of the matches
+ * or more: each off-plane match costs H the cap, 4, where F pays about
+ * 0.74 (E min(chi2_1, 2)), against H's saving of ln 4 per match. 17 draws
+ * of 4 find a plane of 70 % with probability 0.99: log(0.01) / log(1 -
+ * 0.7^4). */
+#define FMI_GRIC_PLANE_SAMPLES 17
+
+/* Every k-th match of sub (k = ceil(n / FMI_GRIC_FIT_MATCHES)) into few,
+ * their coordinates in buffer (4 FMI_GRIC_FIT_MATCHES doubles). */
+static void spread_subset(const fmi_matches *sub, double *buffer,
+                          fmi_matches *few)
+{
+  size_t step = (sub->n + FMI_GRIC_FIT_MATCHES - 1) / FMI_GRIC_FIT_MATCHES;
+  size_t i, k = 0;
+  *few = *sub;
+  few->u1 = buffer;
+  few->u2 = buffer + 2 * FMI_GRIC_FIT_MATCHES;
+  for (i = 0; i < sub->n; i += step, k++) {
+    memcpy(&few->u1[2 * k], &sub->u1[2 * i], 2 * sizeof *buffer);
+    memcpy(&few->u2[2 * k], &sub->u2[2 * i], 2 * sizeof *buffer);
+  }
+  few->n = k;
+}
+
+/* The best GRIC over sub of three homographies fitted to few: the
+ * least-squares fit of all of them (a rotation, a single plane), their
+ * dominant plane (a plane with a little parallax, whose off-plane matches
+ * are charged GRIC's cap), and its least-squares refit to the matches
+ * within band of it; HUGE_VAL when none is found. eH: n doubles, pool: n
+ * indices. */
+static double best_homography_gric(const fmi_matches *sub,
+                                   const fmi_matches *few, double sigma,
+                                   uint64_t seed, double *eH, size_t *pool)
+{
+  /* The plane's members: image-2 transfer errors within the band of
+   * GRIC's cap (Sampson distance 2 sigma, transfer about sqrt(2) times
+   * more), widened by half. */
+  const double band = 3 * sqrt(2.0) * sigma;
+  double H[9], best = HUGE_VAL;
+  size_t i, held, count = 0;
+  for (i = 0; i < few->n; i++)
+    pool[i] = i;
+  if (fmi_fit_homography(few, pool, few->n, H))
+    best = homography_gric(sub, H, sigma, eH);
+  if (!fmi_dominant_homography(few, band, FMI_GRIC_PLANE_SAMPLES, seed, pool,
+                               H, &held))
+    return best;
+  best = fmin(best, homography_gric(sub, H, sigma, eH));
+  for (i = 0; i < few->n; i++)
+    if (homography_sampson2(few, H, i) < 0.5 * band * band)
+      pool[count++] = i;
+  if (count >= 8 && fmi_fit_homography(few, pool, count, H))
+    best = fmin(best, homography_gric(sub, H, sigma, eH));
+  return best;
+}
+
 /* The two scores over sub, the inliers of the estimate (normalised as m
- * is), F being Fu in their coordinates; work: 3 n doubles, pool: n
- * indices. The homography is the better of two: the least-squares fit of
- * every inlier (a rotation, a single plane), and the dominant plane found
- * by sampling (planar.c), whose off-plane matches are charged GRIC's cap
- * (a plane with a little parallax). */
+ * is), F being Fu in their coordinates; work: 3 n + 4
+ * FMI_GRIC_FIT_MATCHES doubles, pool: n indices. */
 static void compare_models(const fmi_matches *sub, const double Fu[9],
                            uint64_t seed, double *work, size_t *pool,
                            fm_result *r)
 {
   const size_t n = sub->n;
-  double *eF = work, *eH = work + n, *scratch = work + 2 * n, H[9];
-  size_t i, held;
-  for (i = 0; i < n; i++) {
+  double *eF = work, *eH = work + n, *scratch = work + 2 * n, best;
+  fmi_matches few;
+  size_t i;
+  for (i = 0; i < n; i++)
     eF[i] = fmi_match_residual(FMI_RES_SAMPSON, sub, Fu, i);
-    pool[i] = i;
-  }
   /* Noise below rounding would make every difference look significant. */
   r->gric_sigma = robust_sigma(n, eF, scratch,
                                1e-12 * fmi_matches_scale(sub));
@@ -119,14 +176,10 @@ static void compare_models(const fmi_matches *sub, const double Fu[9],
   if (r->gric_sigma > FMI_IMPLAUSIBLE_NOISE * fmi_matches_scale(sub))
     return;
   r->gric_F = gric(n, eF, r->gric_sigma, 3, 7);
-  if (fmi_fit_homography(sub, pool, n, H))
-    r->gric_H = homography_gric(sub, H, r->gric_sigma, eH);
-  /* The plane's members: image-2 transfer errors within the band of
-   * GRIC's cap (Sampson distance 2 sigma, transfer about sqrt(2) times
-   * more), widened by half. */
-  if (fmi_dominant_homography(sub, 3 * sqrt(2.0) * r->gric_sigma, seed, pool,
-                              H, &held))
-    r->gric_H = fmin(r->gric_H, homography_gric(sub, H, r->gric_sigma, eH));
+  spread_subset(sub, work + 3 * n, &few);
+  best = best_homography_gric(sub, &few, r->gric_sigma, seed, eH, pool);
+  /* No homography through them: no comparison (F it is). */
+  r->gric_H = best < HUGE_VAL ? best : NAN;
 }
 
 /* The matches of m flagged in r->inliers (all without flags) into sub,
@@ -164,11 +217,12 @@ fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
   if (status != FM_OK)
     return status;
   pool = malloc(r->n * sizeof *pool);
-  work = malloc(7 * r->n * sizeof *work);
+  /* eF, eH and scratch, the fits' subset, the inliers' coordinates. */
+  work = malloc((7 * r->n + 4 * FMI_GRIC_FIT_MATCHES) * sizeof *work);
   if (!pool || !work) {
     status = FM_ENOMEM;
   } else if (fmi_normalized_F_in(est, m.T1, m.T2, Fu) == FM_OK) {
-    inlier_matches(&m, r, work + 3 * r->n, &sub);
+    inlier_matches(&m, r, work + 3 * r->n + 4 * FMI_GRIC_FIT_MATCHES, &sub);
     if (sub.n >= 8)
       compare_models(&sub, Fu, seed, work, pool, r);
   }

@@ -738,13 +738,14 @@ fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
  * they do not determine it (planar.c). */
 int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
                        double H[9]);
-/* The dominant homography of m by sampling 4 matches (streams of seed),
- * scored by the marginal loss of image-2 transfer errors up to threshold
- * (pixels), then refitted to its inliers; *held gets its inlier count.
- * pool: n indices of room. Returns 0 when none was found (planar.c). */
+/* The dominant homography of m by `samples` draws of 4 matches (streams
+ * of seed), scored by the marginal loss of image-2 transfer errors up to
+ * threshold (pixels), then refitted to its inliers; *held gets its inlier
+ * count. pool: n indices of room. Returns 0 when none was found
+ * (planar.c). */
 int fmi_dominant_homography(const fmi_matches *m, double threshold,
-                            uint64_t seed, size_t *pool, double H[9],
-                            size_t *held);
+                            size_t samples, uint64_t seed, size_t *pool,
+                            double H[9], size_t *held);
 
 /* ---- degeneracy diagnosis (gric.c), Sect. 5.2 ---------------------------- */
 

@@ -132,13 +132,13 @@ static void draw_indices(fmi_rng *rng, size_t n, const size_t *from,
 }
 
 int fmi_dominant_homography(const fmi_matches *m, double threshold,
-                            uint64_t seed, size_t *pool, double H[9],
-                            size_t *held)
+                            size_t samples, uint64_t seed, size_t *pool,
+                            double H[9], size_t *held)
 {
   double best = HUGE_VAL, G[9];
   size_t k, outside, count, i;
   int found = 0;
-  for (k = 0; k < FMI_PLANE_SAMPLES; k++) {
+  for (k = 0; k < samples; k++) {
     size_t idx[4];
     double score;
     fmi_rng rng;
@@ -201,7 +201,8 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
   fmi_score_config full = *score;
   int found = 0;
   full.sprt_A = 0;
-  if (!fmi_dominant_homography(m, transfer, seed, pool, H, &held) ||
+  if (!fmi_dominant_homography(m, transfer, FMI_PLANE_SAMPLES, seed, pool, H,
+                               &held) ||
       held < least)
     return 0;
   for (i = 0; i < m->n; i++)

@@ -99,10 +99,11 @@ static double homography_gric(const fmi_matches *sub, const double H[9],
 #define FMI_GRIC_FIT_MATCHES 500
 
 /* A plane wins GRIC only when it holds about four in five of the matches
- * or more: each off-plane match costs H the cap, 4, where F pays about
- * 0.74 (E min(chi2_1, 2)), against H's saving of ln 4 per match. 17 draws
- * of 4 find a plane of 70 % with probability 0.99: log(0.01) / log(1 -
- * 0.7^4). */
+ * or more. Per match, H saves ln 4 = 1.39 of the dimension term, but pays
+ * about 1.73 (E min(chi2_2, 4)) for a match on the plane and the cap, 4,
+ * for one off it, where F pays about 0.74 (E min(chi2_1, 2)) for either:
+ * H wins below some 18 % off the plane. 17 draws of 4 find a plane of
+ * 70 % with probability 0.99: log(0.01) / log(1 - 0.7^4). */
 #define FMI_GRIC_PLANE_SAMPLES 17
 
 /* Every k-th match of sub (k = ceil(n / FMI_GRIC_FIT_MATCHES)) into few,

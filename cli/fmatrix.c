@@ -26,7 +26,8 @@ static void usage(FILE *out)
           "  --json      print everything as JSON: F, all solutions, epipoles,\n"
           "              residual statistics and per-match residuals,\n"
           "              condition number, inliers, weights, sigma and the\n"
-          "              sampling counts, options, timing\n"
+          "              sampling counts, GRIC of F and of a homography,\n"
+          "              options, timing\n"
           "  --verbose   also print a summary (method, epipoles, residuals,\n"
           "              inliers) to standard error\n"
           "  --mask FILE write one line per match, in input order: 1 for an\n"
@@ -133,8 +134,6 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
   return cli_check_options_read(prog, e, opts->given) ? -1 : CLI_EXIT_USAGE;
 }
 
-static const char *const distance_names[] = {"algebraic", "symmetric",
-                                             "sampson"};
 
 /* --json: the fields of the result's report, one top-level field a line. */
 static int print_json(FILE *out, const fm_result *r)
@@ -166,7 +165,7 @@ static void print_inlier_residuals(FILE *out, const fm_result *r,
       }
     if (k > 0)
       fprintf(out, "fmatrix: %s distance of the inliers (px): mean %.6g, "
-              "rms %.6g, max %.6g\n", distance_names[distance],
+              "rms %.6g, max %.6g\n", fm_distance_name(distance),
               sum / (double)k, sqrt(sum2 / (double)k), max);
   }
   free(d);
@@ -195,11 +194,11 @@ static void print_summary(FILE *out, const fm_result *r)
             fm_result_iterations(r), fm_result_evaluations(r),
             fm_result_map_switches(r), fm_result_initial_cost(r),
             fm_result_cost(r));
-  for (k = 1; k < 3; k++) {
+  for (k = 1; k < FM_DISTANCE_COUNT; k++) {
     double mean, rms, max;
     fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
     fprintf(out, "fmatrix: %s distance (px): mean %.6g, rms %.6g, max %.6g\n",
-            distance_names[k], mean, rms, max);
+            fm_distance_name((fm_distance)k), mean, rms, max);
   }
   if (!isnan(fm_result_sigma(r))) { /* a robust method */
     fprintf(out, "fmatrix: inliers %zu of %zu, sigma %.6g px, %lld subsamples "
@@ -212,6 +211,13 @@ static void print_summary(FILE *out, const fm_result *r)
       print_inlier_residuals(out, r, (fm_distance)k);
   }
   cli_print_uncertainty(out, r);
+  {
+    double gric_F, gric_H, sigma;
+    fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
+    fprintf(out, "fmatrix: GRIC F %.6g, homography %.6g (sigma %.3g px): "
+            "the matches are better explained by %s\n", gric_F, gric_H,
+            sigma, fm_result_prefers_homography(r) ? "a homography" : "F");
+  }
 }
 
 /* Writes the inlier mask of r to path, one 0/1 line per match. */

@@ -6,7 +6,7 @@ set(FM_SOURCES correction.c criteria.c estimate.c estimator.c geometry.c
                polynomial.c projection.c rank2.c refine.c result.c rng.c
                robust.c sampler.c score.c search.c sevenpoint.c status.c
                synth.c report.c
-               uncertainty.c monte_carlo.c confidence.c)
+               uncertainty.c monte_carlo.c confidence.c fdiff.c gric.c)
 
 # One set of objects, built position-independent, for both libraries.
 add_library(fmatrix_objects OBJECT ${FM_SOURCES})

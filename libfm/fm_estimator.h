@@ -84,8 +84,14 @@ typedef enum fm_distance {
   FM_DISTANCE_SYMMETRIC = 1, /* sqrt((d1^2 + d2^2) / 2): d1, d2 the distances
                                 of x1, x2 to their epipolar lines F^T x2 and
                                 F x1 (the RMS of the two, eq. (15)) */
-  FM_DISTANCE_SAMPSON = 2    /* first-order geometric distance, eq. (21) */
+  FM_DISTANCE_SAMPSON = 2,   /* first-order geometric distance, eq. (21) */
+  FM_DISTANCE_MAX_EPIPOLAR = 3 /* max(d1, d2), the larger of the two
+                                  point-line distances: the distance that
+                                  OpenCV's FM_RANSAC compares with its
+                                  threshold */
 } fm_distance;
+/* The number of kinds of distance: they are 0 .. FM_DISTANCE_COUNT - 1. */
+#define FM_DISTANCE_COUNT 4
 
 /* ---- create and destroy ------------------------------------------------ */
 
@@ -358,6 +364,28 @@ FM_API fm_status fm_result_epipole_ellipse(const fm_result *self, int image,
 FM_API fm_status fm_result_epipolar_band(const fm_result *self, int image,
                                          const double x[2], double p,
                                          double C[9], double cov_l[9]);
+/* Degeneracy diagnosis (Sect. 5.2), for every method: are the inliers of
+ * the estimate (every match for the non-robust methods) better explained
+ * by one homography H (a scene plane, or a camera that only rotates) than
+ * by F? Both models are scored by Torr's GRIC (1997), sum_i min(e_i^2 /
+ * sigma^2, 2 (4 - d)) + ln(4) d n + ln(4 n) k, with e_i the Sampson
+ * distance in (x1, y1, x2, y2) of match i to F (d = 3, k = 7) or to H
+ * (d = 2, k = 8; H the least-squares homography of the same matches), and
+ * sigma the robust standard deviation of the Sampson distances under F
+ * (1.4826 (1 + 5 / (n - 7)) times their median). The lower score wins.
+ * get_gric writes both scores and sigma (pixels); any output may be NULL;
+ * the scores are NaN when the models cannot be compared: fewer than 8
+ * inliers, no homography through them, or sigma above 5 % of the points'
+ * spread (such residuals are false matches the method kept, not noise;
+ * sigma is then still given). prefers_homography is 1 when H scores
+ * lower, and the result then carries a warning (fm_result_warning): F is
+ * poorly determined by such matches. Exact degeneracies (noise-free
+ * coplanar points, a rank-deficient system) fail with FM_EDEGENERATE
+ * before this test. */
+FM_API fm_status fm_result_get_gric(const fm_result *self, double *gric_F,
+                                    double *gric_H, double *sigma);
+FM_API int fm_result_prefers_homography(const fm_result *self);
+
 #ifdef __cplusplus
 }
 #endif

@@ -56,9 +56,11 @@ typedef void (*fm_report_visitor)(void *context, const fm_report_item *item);
  * fields: version, convention, method, normalization, seed, n, F,
  * solutions, epipoles (image1, image2: homogeneous, and pixel or NULL at
  * infinity), condition_number, refinement (NULL for the linear methods),
- * residuals (algebraic, symmetric, sampson: mean, rms, max, per_match),
+ * residuals (algebraic, symmetric, sampson, max_epipolar: mean, rms, max,
+ * per_match),
  * inliers, inlier_count, weights, sigma, samples, degenerate_samples,
- * stop_reason, warning, uncertainty (NULL without option uncertainty:
+ * stop_reason, warning, gric (F, homography, sigma, preferred),
+ * uncertainty (NULL without option uncertainty:
  * method, sigma, runs, failures, F (covariance, mean: NULL unless
  * statistical), parameters (covariance, map: NULL unless analytic),
  * epipoles (image1, image2: status, covariance (NULL unless finite),

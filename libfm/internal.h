@@ -207,6 +207,8 @@ struct fm_result {
   fmi_option_value options[FMI_EST_COUNT];
   double seconds;
   struct fmi_uncertainty *uncertainty; /* option uncertainty, or NULL */
+  /* Model selection between F and a homography (gric.c); NaN: none. */
+  double gric_F, gric_H, gric_sigma;
 };
 
 /* A monotonic clock, in seconds (NaN without one; report.c). */
@@ -485,6 +487,10 @@ fm_status fmi_refine_iterative(const fmi_problem *pb,
 double fmi_sampson(const double F[9], const double x1[2], const double x2[2]);
 double fmi_symmetric(const double F[9], const double x1[2], const double x2[2]);
 double fmi_algebraic(const double F[9], const double x1[2], const double x2[2]);
+/* max(d1, d2) of one match: its larger distance to an epipolar line (0
+ * when neither line is defined). */
+double fmi_max_epipolar(const double F[9], const double x1[2],
+                        const double x2[2]);
 int fmi_all_finite(size_t count, const double *v);
 /* Scales the homogeneous point e to unit length with the sign rule of
  * fm_epipoles; 0 when it is zero or not finite. */
@@ -790,5 +796,39 @@ int fmi_epipole_status(const double e[3], const double cov_h[9]);
  * infinity). */
 void fmi_epipole_pixel_covariance(const double e[3], const double cov_h[9],
                                   double cov[4]);
+/* H (normalised coordinates, u2 = H u1) through the matches idx[0..k-1],
+ * exactly for k = 4, else in the least-squares sense of the DLT; 0 when
+ * they do not determine it (planar.c). */
+int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
+                       double H[9]);
+/* The dominant homography of m by `samples` draws of 4 matches (streams
+ * of seed), scored by the marginal loss of image-2 transfer errors up to
+ * threshold (pixels), then refitted to its inliers; *held gets its inlier
+ * count. pool: n indices of room. Returns 0 when none holding `least`
+ * matches or more was found (planar.c). */
+int fmi_dominant_homography(const fmi_matches *m, double threshold,
+                            size_t samples, uint64_t seed, size_t least,
+                            size_t *pool, double H[9], size_t *held);
+
+/* ---- degeneracy diagnosis (gric.c), Sect. 5.2 ---------------------------- */
+
+/* Scores F (est, with the inliers of r) against the least-squares
+ * homography of the same matches by GRIC (Torr 1997): r->gric_F,
+ * r->gric_H and r->gric_sigma, NaN when they cannot be compared (fewer
+ * than 8 inliers, no homography through them, an implausible noise
+ * level); a warning in r when the homography wins. FM_ENOMEM is the only
+ * failure. */
+fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
+                            uint64_t seed);
+
+/* ---- comparing two F (fdiff.c), Sect. 4.1 -------------------------------- */
+
+/* The four distances (pixels) of sample k of fm_fdiff(F1, F2, ...): x1 to
+ * its line in image 1 and x2 to its line in image 2 for the points drawn
+ * under the first matrix of the canonical order, then those drawn under
+ * the second. A pure function of its arguments. */
+fm_status fmi_fdiff_sample(const double F1[9], const double F2[9],
+                           const double size1[2], const double size2[2],
+                           long long seed, long long k, double d[4]);
 
 #endif /* FM_INTERNAL_H */

@@ -69,8 +69,8 @@ static int homography_4(const fmi_matches *m, const size_t idx[4],
   return 1;
 }
 
-static int fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
-                          double H[9])
+int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
+                       double H[9])
 {
   double M[81] = {0}, s[9], Vt[81];
   size_t i;
@@ -142,13 +142,14 @@ static void draw_indices(fmi_rng *rng, size_t n, const size_t *from,
   }
 }
 
-/* The dominant homography by sampling 4 matches, then refitted to its
- * inliers; *held gets its inlier count. Returns 0 when none holding at
- * least `least` matches was found (a sample stops being scored as soon as
- * it cannot reach that many). */
-static int dominant_homography(const fmi_matches *m, double threshold,
-                               uint64_t seed, size_t least, size_t *pool,
-                               double H[9], size_t *held)
+/* The dominant homography of m by `samples` draws of 4 matches, scored
+ * on a subset of about FMI_PLANE_SUBSET, then refitted to its inliers;
+ * *held gets its inlier count. Returns 0 when none holding at least
+ * `least` matches was found (a sample stops being scored as soon as it
+ * cannot reach that many). */
+int fmi_dominant_homography(const fmi_matches *m, double threshold,
+                            size_t samples, uint64_t seed, size_t least,
+                            size_t *pool, double H[9], size_t *held)
 {
   double best = HUGE_VAL, G[9];
   size_t stride = subset_stride(m->n), visited = (m->n + stride - 1) / stride;
@@ -160,13 +161,13 @@ static int dominant_homography(const fmi_matches *m, double threshold,
     need -= 3 * sqrt(need);
   most_outside = need > 0 && (double)visited > need
                      ? visited - (size_t)need : visited;
-  for (k = 0; k < FMI_PLANE_SAMPLES; k++) {
+  for (k = 0; k < samples; k++) {
     size_t idx[4];
     double score;
     fmi_rng rng;
     fmi_rng_init(&rng, seed, FMI_PLANE_STREAM + k);
     draw_indices(&rng, m->n, NULL, idx, 4);
-    if (!fit_homography(m, idx, 4, G))
+    if (!fmi_fit_homography(m, idx, 4, G))
       continue;
     score = homography_score(m, G, NULL, m->n, stride, threshold, best,
                              most_outside, &outside);
@@ -181,7 +182,7 @@ static int dominant_homography(const fmi_matches *m, double threshold,
   for (i = 0, count = 0; i < m->n; i++)
     if (transfer_error2(m, H, i) < threshold * threshold)
       pool[count++] = i;
-  if (count >= 4 && fit_homography(m, pool, count, G) &&
+  if (count >= 4 && fmi_fit_homography(m, pool, count, G) &&
       homography_score(m, G, NULL, m->n, 1, threshold, HUGE_VAL, m->n,
                        &outside) < homography_score(m, H, NULL, m->n, 1,
                                                     threshold, HUGE_VAL,
@@ -228,7 +229,8 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
   int found = 0;
   full.sprt_A = 0;
   if (least > m->n ||
-      !dominant_homography(m, transfer, seed, least, pool, H, &held) ||
+      !fmi_dominant_homography(m, transfer, FMI_PLANE_SAMPLES, seed, least,
+                               pool, H, &held) ||
       held < least)
     return 0;
   for (i = 0; i < m->n; i++)
@@ -284,7 +286,7 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
     fmi_rng rng;
     fmi_rng_init(&rng, seed, FMI_CHECK_STREAM + k);
     draw_indices(&rng, count, pool, idx, 4);
-    if (!fit_homography(m, idx, 4, G))
+    if (!fmi_fit_homography(m, idx, 4, G))
       continue;
     score = homography_score(m, G, pool, count, stride, band, best, count,
                              &over);

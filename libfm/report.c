@@ -104,16 +104,21 @@ static void refinement(const report *rep, const fm_result *r)
   end(rep);
 }
 
+/* Every distance of fm_distance, by its name with '_' for '-'. */
 static void residuals(const report *rep, const fm_result *r)
 {
-  static const char *const names[] = {"algebraic", "symmetric", "sampson"};
   int k;
   begin(rep, "residuals");
-  for (k = 0; k < 3; k++) {
+  for (k = 0; k < FM_DISTANCE_COUNT; k++) {
     double mean, rms, max;
+    char name[32], *p;
+    snprintf(name, sizeof name, "%s", fm_distance_name((fm_distance)k));
+    for (p = name; *p; p++)
+      if (*p == '-')
+        *p = '_';
     fm_result_residual_stats(r, (fm_distance)k, &mean, &rms, &max);
     fm_result_get_residuals(r, (fm_distance)k, rep->buffer);
-    begin(rep, names[k]);
+    begin(rep, name);
     number(rep, "mean", mean);
     number(rep, "rms", rms);
     number(rep, "max", max);
@@ -139,6 +144,20 @@ static void robust(const report *rep, const fm_result *r)
   integer(rep, "degenerate_samples", r->degenerate_samples);
   string(rep, "stop_reason", r->stop_reason);
   string(rep, "warning", r->warning);
+}
+
+/* The degeneracy diagnosis (Sect. 5.2): GRIC of F and of a homography. */
+static void gric(const report *rep, const fm_result *r)
+{
+  double gric_F, gric_H, sigma;
+  fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
+  begin(rep, "gric");
+  number(rep, "F", gric_F);
+  number(rep, "homography", gric_H);
+  number(rep, "sigma", sigma);
+  string(rep, "preferred", fm_result_prefers_homography(r) ? "homography"
+                                                           : "F");
+  end(rep);
 }
 
 const char *fm_epipole_status_name(fm_epipole_status status)
@@ -277,6 +296,7 @@ static void fields(const report *rep, const fm_result *r)
   refinement(rep, r);
   residuals(rep, r);
   robust(rep, r);
+  gric(rep, r);
   uncertainty(rep, r);
   options(rep, r);
   begin(rep, "timing");

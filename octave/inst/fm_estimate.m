@@ -36,14 +36,21 @@
 %   lambda_1/lambda_8 of U_n' U_n, Sect. 3.2.5), refinement (criterion,
 %   optimizer, termination, termination_code, iterations, evaluations,
 %   map_switches, initial_cost, cost; [] for the linear methods), residuals
-%   (.algebraic, .symmetric, .sampson, each with .mean, .rms, .max and
-%   .per_match, pixels but for the algebraic one), inliers, inlier_count,
+%   (.algebraic, .symmetric, .sampson, .max_epipolar (max(d1, d2),
+%   OpenCV's inlier test), each with .mean, .rms, .max and .per_match,
+%   pixels but for the algebraic one; see fm_distances), inliers, inlier_count,
 %   weights (n-by-1: 0 or 1 for lmeds and ransac, w(r/sigma) for
 %   m-estimator, 1 for the others), sigma (the inliers' noise level,
 %   pixels; NaN for non-robust methods), samples and degenerate_samples
 %   (subsamples drawn, and those rejected as degenerate), stop_reason (why
 %   the sampling stopped, '' without sampling), warning ('' or why F may be
-%   wrong although it was computed), options (every option as the
+%   wrong although it was computed), gric (the degeneracy diagnosis of
+%   every method, Sect. 5.2: Torr's GRIC of F and of a homography over the
+%   inliers, .F and .homography, NaN when they cannot be compared, the
+%   noise level .sigma, pixels, both use, and .preferred, 'homography'
+%   when the matches are better explained by one, a plane or a rotation
+%   about the camera centre, then warning says so, and 'F' otherwise),
+%   options (every option as the
 %   estimate read it, '-' written '_': enforce_rank2), uncertainty ([]
 %   unless option Uncertainty is analytic or statistical; below) and
 %   timing (.estimate_seconds).
@@ -356,3 +363,16 @@ end
 %! assert (isempty (info.uncertainty));
 
 %!error <needs a method that minimises a criterion> fm_estimate (x1, x2, 'Method', '8point', 'Uncertainty', 'analytic')
+
+%! % The degeneracy diagnosis: a general scene is F's, a noisy plane a
+%! % homography's, with the warning.
+%! [y1, y2] = fm_synth ('N', 100, 'Sigma', 0.5, 'Seed', 2);
+%! [~, ~, info] = fm_estimate (y1, y2, 'Method', '8point');
+%! assert (info.gric.preferred, 'F');
+%! assert (info.gric.F < info.gric.homography);
+%! assert (info.gric.sigma > 0.2 && info.gric.sigma < 1);
+%! [p1, p2] = fm_synth ('N', 100, 'Sigma', 0.5, 'DepthMin', 5, 'DepthMax', 5.000001);
+%! [~, ~, info] = fm_estimate (p1, p2, 'Method', '8point');
+%! assert (info.gric.preferred, 'homography');
+%! assert (info.gric.homography < info.gric.F);
+%! assert (! isempty (strfind (info.warning, 'homography')));

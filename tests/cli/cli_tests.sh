@@ -524,6 +524,109 @@ uncertainty)
   expect_err "option --uncertainty-runs is not read with these settings"
   run "$fmatrix" --method 8point --uncertainty statistical --uncertainty-runs 20 --seed 4 m.txt
   expect_code 0 ;;
+fdiff)
+  # Lines y2 = y1 and y2 = y1 + 2.5: every distance is 2.5 px.
+  fdiff="$bin/fdiff"
+  printf '0 0 0\n0 0 1\n0 -1 0\n' > a.txt
+  printf '# shifted\n0 0 0\n0 0 -2\n0 2 5\n' > b.txt
+  run "$fdiff" --width 640 --height 480 --samples 1000 a.txt b.txt; expect_code 0
+  read -r mean spread max < out.txt
+  awk -v m="$mean" -v s="$spread" -v x="$max" 'BEGIN { exit !(m > 2.4999999 && m < 2.5000001 && s < 1e-6 && x < 2.5000001) }' ||
+    fail "fdiff of shifted rows: $(cat out.txt)"
+  # Symmetric to the last digit, one matrix from stdin, and JSON.
+  run "$fdiff" --width 640 --height 480 --width2 500 b.txt - < a.txt; cp out.txt ba.txt
+  run "$fdiff" --width=640 --height=480 --width2=500 a.txt b.txt
+  cmp -s out.txt ba.txt || fail "fdiff is not symmetric: $(cat out.txt) vs $(cat ba.txt)"
+  run "$fdiff" --json --width 640 --height 480 --seed 3 a.txt b.txt; expect_code 0
+  for key in '"fdiff": 2.5' '"spread": ' '"samples": 50000,' '"seed": 3,' '"size2": [640, 480]'; do
+    grep -qF -- "$key" out.txt || fail "fdiff --json lacks $key: $(cat out.txt)"
+  done
+  # The truth of a synthetic scene against its 8-point estimate.
+  "$fmsynth" --sigma 1 --F true.txt | "$fmatrix" --method 8point > est.txt
+  run "$fdiff" --width 640 --height 480 true.txt est.txt; expect_code 0
+  awk '{ exit !($1 > 0.05 && $1 < 10) }' out.txt || fail "fdiff of an estimate: $(cat out.txt)"
+  # Bad command lines and inputs.
+  run "$fdiff" a.txt b.txt; expect_code 2; expect_err "fdiff: error: the size of image 1 is needed"
+  run "$fdiff" --width 640 --height 0 a.txt b.txt; expect_code 2; expect_err "--height needs a positive number"
+  run "$fdiff" --width 640 --height 480 --samples 1.5 a.txt b.txt; expect_code 2; expect_err "--samples needs an integer"
+  run "$fdiff" --width 640 --height 480 --seed -1 a.txt b.txt; expect_code 2; expect_err "--seed needs an integer"
+  run "$fdiff" --width 640 --height 480 a.txt; expect_code 2; expect_err "two files of F are needed"
+  run "$fdiff" --width 640 --height 480 - - < a.txt; expect_code 2; expect_err "only one of the two"
+  run "$fdiff" --width 640 --height 480 --bogus a.txt b.txt; expect_code 2; expect_err "unknown option '--bogus'"
+  printf '1 2 3\n4 5 6\n' > short.txt
+  run "$fdiff" --width 640 --height 480 a.txt short.txt; expect_code 3; expect_err "fdiff: error: short.txt: 2 rows, but F has 3"
+  printf '1 2 3\n4 nan 6\n7 8 9\n' > nan.txt
+  run "$fdiff" --width 640 --height 480 a.txt nan.txt; expect_code 3; expect_err "fdiff: error: nan.txt:2: "
+  printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
+  run "$fdiff" --width 640 --height 480 a.txt zero.txt; expect_code 1; expect_err "fdiff: error: zero.txt: F is zero"
+  expect_no_stdout
+  # Lines y = -1000 never cross image 2.
+  printf '0 0 0\n0 0 1\n0 0 1000\n' > away.txt
+  run "$fdiff" --width 640 --height 480 a.txt away.txt; expect_code 1; expect_err "never cross the other image"
+  run "$fdiff" --width 640 --height 480 a.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+fmscore)
+  # A true F scores its noise-free matches at 0; shifted rows score 2.5.
+  fmscore="$bin/fmscore"
+  "$fmsynth" --n 30 --F true.txt > clean.txt
+  run "$fmscore" true.txt clean.txt; expect_code 0
+  [ "$(grep -vc '^#' out.txt)" -eq 30 ] || fail "not one line per match"
+  grep -qF '# per match (x2^T F x1 = 0; pixels but algebraic): algebraic symmetric sampson max-epipolar' out.txt || fail "no header: $(head -1 out.txt)"
+  awk '!/^#/ { for (i = 1; i <= 4; i++) if ($i > 1e-6 || $i < -1e-6) bad = 1 } END { exit bad }' out.txt || fail "true F: nonzero distances"
+  printf '0 0 0\n0 0 -2\n0 2 5\n' > b.txt
+  printf '10 20 30 22.5\n# comment\n100 200 50 202.5\n5 5 5 5\n' > m.txt
+  run "$fmscore" --summary b.txt m.txt; expect_code 0
+  grep -qF 'distance mean rms median max (3 matches; algebraic: of |x2^T F x1|)' out.txt || fail "summary header: $(cat out.txt)"
+  # Two matches on their lines, one 2.5 px off in each image.
+  grep -qE '^max-epipolar 0\.833333 1\.44338 0 2\.5$' out.txt || fail "max-epipolar: $(cat out.txt)"
+  grep -qE '^symmetric 0\.833333 1\.44338 0 2\.5$' out.txt || fail "symmetric: $(cat out.txt)"
+  grep -qE '^sampson 0\.589256 1\.02062 0 1\.76777$' out.txt || fail "sampson: $(cat out.txt)"
+  run "$fmscore" --json b.txt - < m.txt; expect_code 0
+  for key in '"n": 3,' '"max_epipolar": {"mean": 0.83333333333333' '"median": 0,'; do
+    grep -qF -- "$key" out.txt || fail "--json lacks $key: $(cat out.txt)"
+  done
+  grep -qE '"max_epipolar": .*"per_match": \[0, 0, 2\.(5|49999999999999)' out.txt || fail "--json: max-epipolar per match"
+  # The same names as fmatrix --json.
+  run "$fmatrix" --json --method 8point clean.txt; expect_code 0
+  for name in algebraic symmetric sampson max_epipolar; do
+    grep -qF "\"$name\": {\"mean\": " out.txt || fail "fmatrix --json lacks $name"
+  done
+  # Bad command lines and inputs.
+  run "$fmscore"; expect_code 2; expect_err "the file of F is needed"
+  run "$fmscore" - < m.txt; expect_code 2; expect_err "cannot both come from standard input"
+  run "$fmscore" --bogus b.txt m.txt; expect_code 2; expect_err "unknown option '--bogus'"
+  run "$fmscore" b.txt m.txt m.txt; expect_code 2; expect_err "more than one matches file"
+  run "$fmscore" --json=1 b.txt m.txt; expect_code 2; expect_err "takes no value"
+  printf '# nothing\n' > empty.txt
+  run "$fmscore" b.txt empty.txt; expect_code 3; expect_err "fmscore: error: empty.txt: no matches to score"; expect_no_stdout
+  printf '1 2 3\n' > short.txt
+  run "$fmscore" short.txt m.txt; expect_code 3; expect_err "short.txt: 1 rows, but F has 3"
+  printf '1 2 3 4\n4 5\n' > bad.txt
+  run "$fmscore" b.txt bad.txt; expect_code 3; expect_err "fmscore: error: bad.txt:2: "
+  printf '1 2 inf 4\n' > inf.txt
+  run "$fmscore" b.txt inf.txt; expect_code 3; expect_err "fmscore: error: inf.txt:1: "
+  printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
+  run "$fmscore" zero.txt m.txt; expect_code 1; expect_err "F is zero"; expect_no_stdout
+  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+gric)
+  # The degeneracy diagnosis in the JSON, the summary and the warning.
+  "$fmsynth" --n 100 --sigma 0.5 --seed 3 > general.txt
+  run "$fmatrix" --json general.txt; expect_code 0
+  grep -qE '"gric": \{"F": [0-9.e+]+, "homography": [0-9.e+]+, "sigma": [0-9.e+-]+, "preferred": "F"\},' out.txt || fail "general: $(grep gric out.txt)"
+  [ ! -s err.txt ] || fail "general: stderr: $(cat err.txt)"
+  "$fmsynth" --n 100 --sigma 0.5 --depth-min 5 --depth-max 5.000001 > plane.txt
+  run "$fmatrix" --json --method 8point plane.txt; expect_code 0
+  grep -qF '"preferred": "homography"}' out.txt || fail "plane: $(grep gric out.txt)"
+  grep -qF '"warning": "the inliers are explained as well by one homography' out.txt || fail "plane: no warning in the JSON"
+  expect_err "fmatrix: warning: plane.txt: the inliers are explained as well by one homography (GRIC "
+  run "$fmatrix" --verbose --method 8point plane.txt; expect_code 0
+  expect_err "the matches are better explained by a homography"
+  run "$fmatrix" --verbose general.txt; expect_code 0
+  expect_err "fmatrix: GRIC F "
+  expect_err "the matches are better explained by F"
+  # Too few matches to compare: null scores, no preference.
+  "$fmsynth" --n 7 --sigma 0.5 --seed 3 > seven.txt
+  run "$fmatrix" --json --method 7point seven.txt; expect_code 0
+  grep -qF '"gric": {"F": null, "homography": null, "sigma": null, "preferred": "F"},' out.txt || fail "7 matches: $(grep gric out.txt)" ;;
 *)
   fail "unknown case" ;;
 esac

@@ -9,6 +9,7 @@
  *   fm_estimator.h  estimating F and reading the result
  *   fm_geometry.h   epipoles, epipolar lines, distances, F from cameras
  *   fm_synth.h      synthetic scenes with known F
+ *   fm_reconstruct.h  cameras from F, triangulation, projective basis
  */
 #ifndef FMATRIX_H
 #define FMATRIX_H
@@ -18,5 +19,6 @@
 #include "fm_estimator.h"
 #include "fm_geometry.h"
 #include "fm_synth.h"
+#include "fm_reconstruct.h"
 
 #endif /* FMATRIX_H */

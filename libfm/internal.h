@@ -727,4 +727,11 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
 fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
                               const double T2[9], double Fn[9]);
 
+/* ---- projective reconstruction (basis.c) -------------------------------- */
+
+/* Scales the homogeneous scene point X to unit norm with X4 >= 0 (when
+ * X4 = 0, the first non-zero coordinate positive); 0 when it is zero or
+ * not finite. */
+int fmi_unit_point4(double X[4]);
+
 #endif /* FM_INTERNAL_H */

@@ -10,7 +10,7 @@
 #include "internal.h"
 
 /* Fewest matches each method needs, in FMI_METHOD_* order. */
-static const size_t min_matches[] = {7, 8, 8, 8, 8, 8, 8, 8};
+static const size_t min_matches[] = {7, 8, 8, 8, 8, 8, 8, 8, 4, 5};
 
 /* The coordinates libfm computes with: their squares and the squares of the
  * points' spread must be normal doubles (below 2^1022 and above 2^-1022),
@@ -457,8 +457,16 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
   }
   if (status == FM_OK)
     status = check_matches(self, r, &st1, &st2);
-  if (status == FM_OK && (r->method == FMI_METHOD_LMEDS ||
-                          r->method == FMI_METHOD_RANSAC)) {
+  if (status == FM_OK && r->method == FMI_METHOD_AFFINE) {
+    status = check_distinct(self, r);
+    if (status == FM_OK)
+      status = fmi_affine_estimate(self, r, &est);
+  } else if (status == FM_OK && r->method == FMI_METHOD_RANSAC_AFFINE) {
+    status = check_distinct(self, r);
+    if (status == FM_OK)
+      status = fmi_affine_robust(self, r, &est);
+  } else if (status == FM_OK && (r->method == FMI_METHOD_LMEDS ||
+                                 r->method == FMI_METHOD_RANSAC)) {
     r->kappa = NAN; /* no single linear system */
     status = check_distinct(self, r);
     if (status == FM_OK)

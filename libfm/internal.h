@@ -64,7 +64,8 @@ enum {
 /* Choices of "method", in table order. */
 enum { FMI_METHOD_7POINT, FMI_METHOD_8POINT, FMI_METHOD_8POINT_FIXED,
        FMI_METHOD_RANK2, FMI_METHOD_NONLINEAR, FMI_METHOD_LMEDS,
-       FMI_METHOD_M_ESTIMATOR, FMI_METHOD_RANSAC };
+       FMI_METHOD_M_ESTIMATOR, FMI_METHOD_RANSAC, FMI_METHOD_AFFINE,
+       FMI_METHOD_RANSAC_AFFINE };
 /* Choices of "weight" (M-estimators, Sect. 3.7.1), in table order. */
 enum { FMI_WEIGHT_HUBER, FMI_WEIGHT_CAUCHY, FMI_WEIGHT_FAIR, FMI_WEIGHT_L1_L2,
        FMI_WEIGHT_GEMAN_MCCLURE, FMI_WEIGHT_WELSCH, FMI_WEIGHT_TUKEY,
@@ -97,8 +98,12 @@ enum {
   FMI_SYN_ROLL,
   FMI_SYN_DEPTH_MIN,
   FMI_SYN_DEPTH_MAX,
+  FMI_SYN_PROJECTION,
   FMI_SYN_COUNT
 };
+/* Choices of the scene's "projection", in table order. */
+enum { FMI_PROJ_PERSPECTIVE, FMI_PROJ_WEAK_PERSPECTIVE,
+       FMI_PROJ_ORTHOGRAPHIC };
 
 /* The definitions of a table; NULL (and *count = 0) for an unknown one. */
 const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count);
@@ -525,12 +530,18 @@ typedef struct fmi_sampler {
   size_t buckets, *members, *first;
   double *cumulative;
   long long *growth; /* PROSAC: T'_size for size = 0..n */
+  int size;          /* matches per subsample, 1..FMI_SAMPLE_SIZE */
 } fmi_sampler;
 
 /* x1: the image-1 points (bucketing); buckets: b of the b x b grid;
  * horizon: the number of subsamples after which PROSAC samples uniformly. */
 fm_status fmi_sampler_init(fmi_sampler *s, int kind, size_t n,
                            const double *x1, int buckets, long long horizon);
+/* The same for subsamples of `size` matches (a minimal solver other than
+ * the 7-point's); idx then gets size indices. */
+fm_status fmi_sampler_init_sized(fmi_sampler *s, int kind, size_t n,
+                                 const double *x1, int buckets,
+                                 long long horizon, int size);
 void fmi_sampler_free(fmi_sampler *s);
 /* The matches of subsample k: a pure function of (seed, k). */
 void fmi_sampler_draw(const fmi_sampler *s, uint64_t seed, long long k,
@@ -639,6 +650,13 @@ typedef struct fmi_search_config {
    * (local optimisation); may replace it by a better one. */
   void (*improve)(void *context, fmi_hypothesis *best);
   void *context;
+  /* The minimal solver: NULL for the 7-point kernel (with the oriented
+   * epipolar test), else one that turns the sample_size matches idx of m
+   * (normalised coordinates) into its hypotheses and returns their count
+   * (0 for a degenerate sample); the sampler must draw sample_size. */
+  int (*solve)(const fmi_matches *m, const size_t *idx,
+               double F[FM_MAX_SOLUTIONS][9]);
+  int sample_size;
 } fmi_search_config;
 
 typedef struct fmi_search_report {
@@ -673,6 +691,9 @@ size_t fmi_parallax_chance(const fmi_matches *m, const double H[9],
  * `confidence` when a fraction `inlier_ratio` are inliers, eq. (30). */
 long long fmi_samples_needed(double inlier_ratio, double confidence,
                              long long cap);
+/* The same for subsamples of `size` matches. */
+long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
+                                   long long cap, int size);
 /* Local optimisation (local_opt.c): the context the search's `improve`
  * callback fmi_local_optimisation gets. */
 typedef struct fmi_lo_context {
@@ -733,5 +754,33 @@ fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
  * X4 = 0, the first non-zero coordinate positive); 0 when it is zero or
  * not finite. */
 int fmi_unit_point4(double X[4]);
+
+/* ---- affine cameras (affine.c, affine_ransac.c), Sect. 5.3 ------------- */
+
+typedef struct fmi_affine_report {
+  double kappa;  /* largest over second smallest eigenvalue of the 4 x 4
+                    scatter matrix of the centred matches */
+  double spread; /* RMS spread of the matches along the direction of that
+                    second smallest eigenvalue, pixels */
+} fmi_affine_report;
+
+/* The orthogonal regression of the matches selected by mask (NULL: all):
+ * est gets T1, T2 (one scale for both images) and the affine F of those
+ * coordinates. FM_EDEGENERATE when the matches span fewer than three
+ * dimensions of R^4 beyond rank_tolerance (relative singular value) or
+ * rounding, or are fewer than 4; FM_ENUMERIC, FM_ENOMEM. */
+fm_status fmi_affine_fit(size_t n, const double *x1, const double *x2,
+                         const unsigned char *mask, double rank_tolerance,
+                         fmi_normalized_F *est, fmi_affine_report *report);
+/* est's affine F in pixels, unit norm, with exact zeros in its form. */
+fm_status fmi_affine_denormalize(const fmi_normalized_F *est, double F[9]);
+/* Method affine: r->F[0] in pixels, est as fmi_affine_fit's. */
+fm_status fmi_affine_estimate(fm_estimator *self, fm_result *r,
+                              fmi_normalized_F *est);
+/* Method ransac-affine, the same outputs and the robust ones of r. */
+fm_status fmi_affine_robust(fm_estimator *self, fm_result *r,
+                            fmi_normalized_F *est);
+/* The text of FMI_STOP_* into r->stop_reason (robust.c). */
+void fmi_set_stop_reason(fm_result *r, int stop);
 
 #endif /* FM_INTERNAL_H */

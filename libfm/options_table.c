@@ -10,13 +10,16 @@
 static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_METHOD] = {
     "method", FM_OPTION_CHOICE, "ransac",
-    "7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac",
+    "7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac|"
+    "affine|ransac-affine",
     "estimation method: 7-point (Sect. 3.1), eigen 8-point (3.2.2), "
     "fixed-coefficient 8-point (3.2.1), analytic rank-2 (3.3), nonlinear "
     "minimisation of a criterion (3.4-3.6), least median of squares (3.7.2), "
     "M-estimator (3.7.1), or the default: robust sampling with a "
     "threshold-marginalised score, local optimisation, a plane degeneracy "
-    "test and a maximum-likelihood refinement of the inliers"},
+    "test and a maximum-likelihood refinement of the inliers; for affine "
+    "cameras (5.3), the affine F by orthogonal regression, or robustly from "
+    "4-match subsamples"},
   [FMI_EST_NORMALIZATION] = {
     "normalization", FM_OPTION_CHOICE, "isotropic", "none|isotropic|affine",
     "coordinate normalisation before solving (Sect. 3.2.5): none, Hartley's "
@@ -61,8 +64,8 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "quality falls below this share of the best map's; 0 never switches"},
   [FMI_EST_SEED] = {
     "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
-    "seed of the random streams of the robust methods (lmeds, ransac); the "
-    "other methods are deterministic"},
+    "seed of the random streams of the robust methods (lmeds, ransac, "
+    "ransac-affine); the other methods are deterministic"},
   [FMI_EST_THREADS] = {
     "threads", FM_OPTION_INT, "1", "[0, 1024]",
     "threads the robust methods sample with; 0 uses every core. Results are "
@@ -70,7 +73,9 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_THRESHOLD] = {
     "threshold", FM_OPTION_DOUBLE, "3", "[1e-9, 1e9]",
     "method ransac: largest residual, pixels (on option distance), that an "
-    "inlier may have; the score marginalises over every threshold below it"},
+    "inlier may have; the score marginalises over every threshold below it. "
+    "Method ransac-affine: the same on the orthogonal distance of Sect. 5.3, "
+    "and its inliers are the matches within it"},
   [FMI_EST_CONFIDENCE] = {
     "confidence", FM_OPTION_DOUBLE, "0.99", "[0.5, 0.999999]",
     "probability that at least one subsample is free of outliers (eq. 30): "
@@ -110,8 +115,8 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "exact one) to 1e-5 px at a fraction of the cost"},
   [FMI_EST_SORTED] = {
     "sorted", FM_OPTION_BOOL, "false", "true|false",
-    "method ransac: the matches come best first (e.g. by descriptor "
-    "distance); sample the best ones first (PROSAC)"},
+    "methods ransac and ransac-affine: the matches come best first (e.g. by "
+    "descriptor distance); sample the best ones first (PROSAC)"},
 };
 
 static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
@@ -149,6 +154,14 @@ static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
                          "nearest depth of the scene points from camera 1"},
   [FMI_SYN_DEPTH_MAX] = {"depth-max", FM_OPTION_DOUBLE, "8", "[1e-9, 1e9]",
                          "farthest depth of the scene points from camera 1"},
+  [FMI_SYN_PROJECTION] = {
+    "projection", FM_OPTION_CHOICE, "perspective",
+    "perspective|weak-perspective|orthographic",
+    "camera model: pinhole; weak perspective (each camera scales by focal "
+    "over the depth of the scene's centre, (depth-min + depth-max) / 2 from "
+    "camera 1, in its own frame); or orthographic (both cameras scale by "
+    "focal over that depth of camera 1). The affine models make the affine "
+    "F of Sect. 5.3"},
 };
 
 const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count)

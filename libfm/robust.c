@@ -196,7 +196,7 @@ static fm_status refine_inliers(fm_estimator *self, fm_result *r,
 
 /* ---- the methods ------------------------------------------------------- */
 
-static void set_stop_reason(fm_result *r, int stop)
+void fmi_set_stop_reason(fm_result *r, int stop)
 {
   static const char *const reasons[] = {
       "", "every subsample of eq. (30) drawn", "confidence reached",
@@ -225,7 +225,7 @@ static fm_status search(fm_estimator *self, fm_result *r,
   }
   r->samples = rep->drawn;
   r->degenerate_samples = rep->degenerate;
-  set_stop_reason(r, rep->stop);
+  fmi_set_stop_reason(r, rep->stop);
   if (!(rep->best.score < HUGE_VAL)) {
     fmi_message_set(self->message, "every one of the %lld subsamples was "
                     "degenerate: the matches do not determine F",
@@ -357,7 +357,7 @@ static fm_status lmeds(fm_estimator *self, fm_result *r, const fmi_matches *m,
   if (status != FM_OK)
     return status;
   if (capped)
-    set_stop_reason(r, FMI_STOP_MAX_ITERATIONS);
+    fmi_set_stop_reason(r, FMI_STOP_MAX_ITERATIONS);
   /* Eq. (29) with M_J the h-th smallest squared residual (score.c); at
    * least the rounding of the coordinates (noise-free matches), far below
    * any real noise. */
@@ -665,7 +665,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     memcpy(r->inliers, best_mask, m->n);
     r->sigma = best.sigma;
     r->refine = best.refine;
-    set_stop_reason(r, best.stop);
+    fmi_set_stop_reason(r, best.stop);
     if (best.stop == FMI_STOP_MAX_ITERATIONS)
       fmi_message_set(r->warning, "max-iterations stopped the sampling "
                       "before it reached the confidence for %zu inliers of "

@@ -1,5 +1,5 @@
-/* Samplers of the robust methods: which 7 matches subsample number k
- * takes. Every subsample is a pure function of (seed, k), drawn from its
+/* Samplers of the robust methods: which 7 matches (or the minimal
+ * number of another solver) subsample number k takes. Every subsample is a pure function of (seed, k), drawn from its
  * own random stream, so a run does not depend on how the subsamples are
  * split over threads. */
 #include <math.h>
@@ -121,12 +121,12 @@ static void draw_bucketed(const fmi_sampler *s, fmi_rng *rng,
   int k = 0;
   /* Buckets with probability proportional to their matches, redrawn when
    * one repeats; then one match uniformly inside each. */
-  while (k < FMI_SAMPLE_SIZE) {
+  while (k < s->size) {
     size_t bucket = bucket_at(s, fmi_rng_uniform(rng));
     if (!already_drawn(chosen, k, bucket))
       chosen[k++] = bucket;
   }
-  for (k = 0; k < FMI_SAMPLE_SIZE; k++) {
+  for (k = 0; k < s->size; k++) {
     size_t start = s->first[chosen[k]];
     size_t size = s->first[chosen[k] + 1] - start;
     idx[k] = s->members[start + uniform_index(rng, size)];
@@ -140,7 +140,7 @@ static void draw_bucketed(const fmi_sampler *s, fmi_rng *rng,
  * of the PROSAC paper with T_N = the largest number of subsamples. */
 static fm_status build_prosac(fmi_sampler *s, long long horizon)
 {
-  size_t m = FMI_SAMPLE_SIZE, size;
+  size_t m = (size_t)s->size, size;
   double T = (double)horizon, Tprev;
   long long Tprime = 1;
   s->growth = malloc((s->n + 1) * sizeof *s->growth);
@@ -163,7 +163,7 @@ static fm_status build_prosac(fmi_sampler *s, long long horizon)
 static void draw_prosac(const fmi_sampler *s, fmi_rng *rng, long long k,
                         size_t idx[FMI_SAMPLE_SIZE])
 {
-  size_t lo = FMI_SAMPLE_SIZE, hi = s->n;
+  size_t lo = (size_t)s->size, hi = s->n;
   /* The smallest size whose T' exceeds k. */
   while (lo < hi) {
     size_t mid = lo + (hi - lo) / 2;
@@ -173,11 +173,11 @@ static void draw_prosac(const fmi_sampler *s, fmi_rng *rng, long long k,
       lo = mid + 1;
   }
   if (lo >= s->n) {
-    draw_distinct(rng, s->n, idx, 0, FMI_SAMPLE_SIZE);
+    draw_distinct(rng, s->n, idx, 0, s->size);
     return;
   }
-  idx[0] = lo - 1; /* the newest match, then six of the better ones */
-  draw_distinct(rng, lo - 1, idx, 1, FMI_SAMPLE_SIZE);
+  idx[0] = lo - 1; /* the newest match, then the others of the better ones */
+  draw_distinct(rng, lo - 1, idx, 1, s->size);
 }
 
 /* ---- the interface ------------------------------------------------------- */
@@ -185,17 +185,29 @@ static void draw_prosac(const fmi_sampler *s, fmi_rng *rng, long long k,
 fm_status fmi_sampler_init(fmi_sampler *s, int kind, size_t n,
                            const double *x1, int buckets, long long horizon)
 {
+  return fmi_sampler_init_sized(s, kind, n, x1, buckets, horizon,
+                                FMI_SAMPLE_SIZE);
+}
+
+fm_status fmi_sampler_init_sized(fmi_sampler *s, int kind, size_t n,
+                                 const double *x1, int buckets,
+                                 long long horizon, int size)
+{
   memset(s, 0, sizeof *s);
   s->kind = kind;
   s->n = n;
-  if (n < FMI_SAMPLE_SIZE)
+  s->size = size;
+  if (size < 1 || size > FMI_SAMPLE_SIZE)
+    return FM_EINVAL;
+  if (n < (size_t)size)
     return FM_ETOOFEW;
   if (kind == FMI_SAMPLER_BUCKETED) {
     fm_status status = build_buckets(s, x1, buckets);
     if (status != FM_OK)
       return status;
-    /* Fewer than 7 non-empty buckets: plain sampling (SUPPLEMENT). */
-    if (s->buckets < FMI_SAMPLE_SIZE)
+    /* Fewer non-empty buckets than matches in a subsample: plain sampling
+     * (SUPPLEMENT). */
+    if (s->buckets < (size_t)s->size)
       s->kind = FMI_SAMPLER_UNIFORM;
   } else if (kind == FMI_SAMPLER_PROSAC) {
     return build_prosac(s, horizon);
@@ -225,6 +237,6 @@ void fmi_sampler_draw(const fmi_sampler *s, uint64_t seed, long long k,
     draw_prosac(s, &rng, k, idx);
     break;
   default:
-    draw_distinct(&rng, s->n, idx, 0, FMI_SAMPLE_SIZE);
+    draw_distinct(&rng, s->n, idx, 0, s->size);
   }
 }

@@ -29,7 +29,14 @@
 long long fmi_samples_needed(double inlier_ratio, double confidence,
                              long long cap)
 {
-  double good = pow(inlier_ratio, FMI_SAMPLE_SIZE), m;
+  return fmi_samples_needed_sized(inlier_ratio, confidence, cap,
+                                  FMI_SAMPLE_SIZE);
+}
+
+long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
+                                   long long cap, int size)
+{
+  double good = pow(inlier_ratio, size), m;
   if (good >= 1)
     return 1;
   if (!(good > 0))
@@ -172,8 +179,11 @@ static void *run_worker(void *arg)
     double Fn[FM_MAX_SOLUTIONS][9];
     int count, s;
     fmi_sampler_draw(w->cfg->sampler, w->cfg->seed, k, idx);
-    count = has_repeated_point(m, idx)
-                ? 0 : fmi_seven_point_sample(m->u1, m->u2, idx, Fn);
+    if (w->cfg->solve)
+      count = w->cfg->solve(m, idx, Fn);
+    else
+      count = has_repeated_point(m, idx)
+                  ? 0 : fmi_seven_point_sample(m->u1, m->u2, idx, Fn);
     if (count == 0 || all_rank_below_two(Fn, count))
       w->degenerate++;
     for (s = 0; s < count; s++) {
@@ -182,7 +192,10 @@ static void *run_worker(void *arg)
        * how the batch is split. */
       double bound = w->bound, score, *F = Fn[s];
       fmi_score_tally tally = {0, 0, 0};
-      if (fmi_rank_below_two(Fn[s]) || !orientation_consistent(m, Fn[s], idx))
+      /* The orientation test is the 7-point kernel's: it assumes the
+       * perspective cameras of its samples. */
+      if (fmi_rank_below_two(Fn[s]) ||
+          (!w->cfg->solve && !orientation_consistent(m, Fn[s], idx)))
         continue;
       score = fmi_score(&w->score, m, F, bound, w->scratch, &support, &tally);
       if (tally.rejected && w->score.sprt_A > 1) {
@@ -389,9 +402,9 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
       if (!(out->best.score < HUGE_VAL))
         score.sprt_A = 0;
       if (out->best.score < HUGE_VAL) {
-        long long k = fmi_samples_needed((double)out->best.support /
-                                             (double)m->n,
-                                         cfg->confidence, cfg->max_samples);
+        long long k = fmi_samples_needed_sized(
+            (double)out->best.support / (double)m->n, cfg->confidence,
+            cfg->max_samples, cfg->solve ? cfg->sample_size : FMI_SAMPLE_SIZE);
         if (k < needed)
           needed = k;
       }

@@ -84,25 +84,69 @@ static void projection(const double K[9], const double R[9], const double C[3],
   }
 }
 
+/* The scale of an affine camera at the depth of the scene's centre,
+ * (depth-min + depth-max) / 2 in front of camera 1. */
+static double scene_depth(const fm_synth *self)
+{
+  return (opt(self, FMI_SYN_DEPTH_MIN) + opt(self, FMI_SYN_DEPTH_MAX)) / 2;
+}
+
+/* An affine camera x = m R_(1:2) (X - C) + principal point: the last row of
+ * P is (0, 0, 0, 1). Weak perspective takes m = focal / (depth of the
+ * scene's centre in this camera), orthographic m = focal / (that depth of
+ * camera 1) for both cameras. */
+static void affine_projection(const fm_synth *self, const double R[9],
+                              const double C[3], int weak, double P[12])
+{
+  double K[9], d = scene_depth(self), m, RC[3];
+  int i, j;
+  intrinsics(self, K);
+  if (weak) /* the depth of (0, 0, d) in this camera: r3 . (X - C) */
+    d = R[6] * -C[0] + R[7] * -C[1] + R[8] * (d - C[2]);
+  m = K[0] / d;
+  fmi_mul3v(R, C, RC);
+  for (i = 0; i < 2; i++) {
+    for (j = 0; j < 3; j++)
+      P[4 * i + j] = m * R[3 * i + j];
+    P[4 * i + 3] = -m * RC[i] + K[3 * i + 2];
+  }
+  P[8] = P[9] = P[10] = 0;
+  P[11] = 1;
+}
+
+static int projection_kind(const fm_synth *self)
+{
+  return (int)self->options[FMI_SYN_PROJECTION].integer;
+}
+
 fm_status fm_synth_cameras(fm_synth *self, double P1[12], double P2[12],
                            double F[9])
 {
   const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, origin[3] = {0, 0, 0};
   double C2[3], K[9], R[9], Q1[12], Q2[12], G[9];
+  int kind;
   fm_status status;
   if (!self)
     return FM_EINVAL;
+  kind = projection_kind(self);
   C2[0] = opt(self, FMI_SYN_BASELINE_X);
   C2[1] = opt(self, FMI_SYN_BASELINE_Y);
   C2[2] = opt(self, FMI_SYN_BASELINE_Z);
   intrinsics(self, K);
   camera2_rotation(self, R);
-  projection(K, I, origin, Q1);
-  projection(K, R, C2, Q2);
+  if (kind == FMI_PROJ_PERSPECTIVE) {
+    projection(K, I, origin, Q1);
+    projection(K, R, C2, Q2);
+  } else {
+    affine_projection(self, I, origin, kind == FMI_PROJ_WEAK_PERSPECTIVE, Q1);
+    affine_projection(self, R, C2, kind == FMI_PROJ_WEAK_PERSPECTIVE, Q2);
+  }
   status = fm_from_projections(Q1, Q2, G);
   if (status != FM_OK) {
-    fmi_message_set(self->message, "the camera centres coincide: set a "
-                    "non-zero baseline");
+    fmi_message_set(self->message, kind == FMI_PROJ_PERSPECTIVE
+                    ? "the camera centres coincide: set a non-zero baseline"
+                    : "the affine cameras share their viewing direction: "
+                      "rotate camera 2 (pan or tilt)");
     return status;
   }
   if (P1)
@@ -147,8 +191,12 @@ static int make_match(const fm_synth *self, const double P2[12], size_t i,
   for (draw = 0; draw < FMI_SYNTH_MAX_DRAWS; draw++) {
     double u = w * fmi_rng_uniform(&rng), v = h * fmi_rng_uniform(&rng);
     double z = dmin + (dmax - dmin) * fmi_rng_uniform(&rng);
-    X[0] = z * (u - w / 2) / f;
-    X[1] = z * (v - h / 2) / f;
+    /* The ray of pixel (u, v): through camera 1's centre, or parallel to
+     * its axis for the affine models. */
+    double d = projection_kind(self) == FMI_PROJ_PERSPECTIVE
+                   ? z : scene_depth(self);
+    X[0] = d * (u - w / 2) / f;
+    X[1] = d * (v - h / 2) / f;
     X[2] = z;
     if (project_inside(P2, X, w, h, p2)) {
       p1[0] = u + sigma * fmi_rng_gaussian(&rng);

@@ -381,7 +381,7 @@ void cli_print_table_help(FILE *out, fm_option_table table)
 {
   size_t i, count = fm_options_count(table);
   for (i = 0; i < count; i++) {
-    char line[512];
+    char line[1024];
     fprintf(out, "  --%s %s\n", fm_options_name(table, i),
             fm_options_type(table, i) == FM_OPTION_CHOICE ? "NAME" : "VALUE");
     snprintf(line, sizeof line, "%s (default %s; %s)",

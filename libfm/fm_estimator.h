@@ -58,6 +58,24 @@
  *                   kept), then option "refine" over the inliers.
  *                   lmeds and ransac need 8 distinct matches and refuse
  *                   inliers that do not determine F (FM_EDEGENERATE).
+ *   "affine"        affine cameras, Sect. 5.3: F = [[0,0,a],[0,0,b],[c,d,e]]
+ *                   by orthogonal regression of the matches (x1, y1, x2,
+ *                   y2) in R^4, the maximum-likelihood estimate under the
+ *                   same isotropic noise in both images (both images are
+ *                   centred and scaled by one common factor whatever
+ *                   option "normalization" says). 4 distinct matches;
+ *                   FM_EDEGENERATE when they span fewer than three
+ *                   dimensions of R^4 (a scene plane). The condition
+ *                   number is the ratio of the largest to the second
+ *                   smallest eigenvalue of their 4 x 4 scatter matrix.
+ *   "ransac-affine" its robust variant: 4-match subsamples on the engine
+ *                   of ransac, scored by its marginal score on the Sampson
+ *                   (here orthogonal) distance, the inliers within option
+ *                   "threshold" and the regression over them until they
+ *                   settle; sigma is their RMS distance with the fit's 4
+ *                   degrees of freedom taken out. 5 distinct matches;
+ *                   FM_EDEGENERATE when the inliers do not spread beyond
+ *                   5 sigma in a third dimension.
  * Coordinates are normalised inside every method (option "normalization",
  * Sect. 3.2.5) and F is mapped back to pixels.
  */

@@ -12,6 +12,10 @@
  * `outliers` of the matches have their image-2 point replaced by a uniformly
  * random pixel. Everything comes from the seed: the same options give the
  * same bits on every machine, and match i depends only on (seed, i).
+ * Option "projection" replaces the pinhole cameras by affine ones (weak
+ * perspective or orthographic, Sect. 5.3): they project parallel to their
+ * optical axes, scaled by focal over the depth of the scene's centre, and
+ * the rays of image 1 are then parallel to Z.
  *
  * The true F satisfies x2^T F x1 = 0 and is normalised as fm_estimate's.
  */

@@ -18,8 +18,7 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "M-estimator (3.7.1), or the default: robust sampling with a "
     "threshold-marginalised score, local optimisation, a plane degeneracy "
     "test and a maximum-likelihood refinement of the inliers; for affine "
-    "cameras (5.3), the affine F by orthogonal regression, or robustly from "
-    "4-match subsamples"},
+    "cameras (5.3), orthogonal regression and its robust variant"},
   [FMI_EST_NORMALIZATION] = {
     "normalization", FM_OPTION_CHOICE, "isotropic", "none|isotropic|affine",
     "coordinate normalisation before solving (Sect. 3.2.5): none, Hartley's "

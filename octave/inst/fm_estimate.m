@@ -47,7 +47,7 @@
 %   case, '-' and '_': 'Method', 'enforce-rank2' and 'EnforceRank2' are all
 %   accepted. Values are strings or real scalars, and logicals for the
 %   true|false options only.
-%   method 7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac (default ransac)
+%   method 7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac|affine|ransac-affine (default ransac)
 %                   7point: exact solution from 7 matches, Sect. 3.1;
 %                   8point: eigen analysis by SVD, Sect. 3.2.2, then rank 2;
 %                   8point-fixed: one coefficient fixed to 1, Sect. 3.2.1;
@@ -63,7 +63,14 @@
 %                   SPRT, local optimisation and a plane-and-parallax test,
 %                   the inliers and their noise from a mixture fit (the
 %                   search repeated at the band that noise needs), then
-%                   'Refine' over the inliers.
+%                   'Refine' over the inliers;
+%                   affine: for affine cameras, Sect. 5.3, the affine F
+%                   [0 0 a; 0 0 b; c d e] by orthogonal regression of the
+%                   matches (x1, y1, x2, y2), the maximum-likelihood
+%                   estimate under isotropic noise; 4 matches at least;
+%                   ransac-affine: its robust variant, 4-match subsamples
+%                   scored as ransac's, inliers within 'Threshold', then
+%                   the regression over them.
 %   normalization   none|isotropic|affine (default isotropic)
 %                   coordinate normalisation before solving, Sect. 3.2.5.
 %   enforce-rank2   true|false (default true)

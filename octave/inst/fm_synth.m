@@ -39,6 +39,12 @@
 %   roll            [-180, 180] (default 3)
 %   depth-min       [1e-9, 1e9] (default 4)        depth range of the points
 %   depth-max       [1e-9, 1e9] (default 8)
+%   projection perspective|weak-perspective|orthographic (default perspective)
+%                   camera model: pinhole, or the affine cameras of
+%                   Sect. 5.3 (projecting parallel to the optical axes,
+%                   scaled by focal over the depth of the scene's centre;
+%                   orthographic uses camera 1's depth for both), whose F
+%                   has the form [0 0 a; 0 0 b; c d e].
 %
 % ERRORS
 %   fmatrix:degenerate (the views do not overlap, the centres coincide),

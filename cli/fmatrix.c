@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "cli_common.h"
+#include "reconstruct.h"
 
 static const char *const prog = "fmatrix";
 
@@ -36,6 +37,13 @@ static void usage(FILE *out)
           "              per-match point covariances, pixels^2, one line\n"
           "              'vx1 cxy1 vy1 vx2 cxy2 vy2' per match (method\n"
           "              nonlinear: Mahalanobis distances)\n"
+          "  --reconstruct\n"
+          "              print a projective reconstruction instead of F: the\n"
+          "              canonical cameras of F and every match triangulated\n"
+          "              (in the JSON: \"reconstruction\")\n"
+          "  --triangulation NAME\n"
+          "              how --reconstruct triangulates: linear, iterative,\n"
+          "              nonlinear or optimal (default optimal)\n"
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
@@ -47,6 +55,8 @@ static void usage(FILE *out)
 typedef struct run_options {
   const char *path, *covariances, *mask;
   int json, verbose;
+  int reconstruct;
+  const char *triangulation;
 } run_options;
 
 static fm_status set_estimator(void *e, const char *name, const char *value)
@@ -57,6 +67,27 @@ static fm_status set_estimator(void *e, const char *name, const char *value)
 static const char *estimator_message(const void *e)
 {
   return fm_estimator_message(e);
+}
+
+/* --triangulation names a method and goes with --reconstruct; returns -1
+ * to go on, or the exit code. */
+static int check_triangulation(run_options *opts)
+{
+  fm_triangulation method;
+  if (!opts->triangulation) {
+    opts->triangulation = "optimal";
+    return -1;
+  }
+  if (fm_triangulation_from_name(opts->triangulation, &method) != FM_OK) {
+    cli_error(prog, "--triangulation takes linear, iterative, nonlinear or "
+              "optimal, not '%s'", opts->triangulation);
+    return CLI_EXIT_USAGE;
+  }
+  if (!opts->reconstruct) {
+    cli_error(prog, "--triangulation goes with --reconstruct");
+    return CLI_EXIT_USAGE;
+  }
+  return -1;
 }
 
 /* Parses the command line into e and opts; returns -1 to go on, or the exit
@@ -81,6 +112,9 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     if (got == 0)
       got = cli_value_option(prog, "mask", "a file name", argc, argv, &i,
                              &opts->mask);
+    if (got == 0)
+      got = cli_value_option(prog, "triangulation", "a method name", argc,
+                             argv, &i, &opts->triangulation);
     if (got != 0) {
       if (got < 0)
         return CLI_EXIT_USAGE;
@@ -94,6 +128,10 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
       if (got < 0)
         return CLI_EXIT_USAGE;
       opts->verbose = 1;
+    } else if ((got = cli_flag_option(prog, "reconstruct", arg)) != 0) {
+      if (got < 0)
+        return CLI_EXIT_USAGE;
+      opts->reconstruct = 1;
     } else if (strcmp(arg, "--") == 0 && i + 1 < argc && !opts->path) {
       opts->path = argv[++i];
     } else if ((arg[0] != '-' || strcmp(arg, "-") == 0) && !opts->path) {
@@ -107,7 +145,7 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     }
     i++;
   }
-  return -1;
+  return check_triangulation(opts);
 }
 
 static double seconds_now(void)
@@ -235,7 +273,7 @@ static void json_options(FILE *out, const fm_estimator *e)
 }
 
 static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
-                       double seconds)
+                       const cli_reconstruction *rec, double seconds)
 {
   double F[9], e1[3], e2[3];
   long long seed = 0;
@@ -268,6 +306,8 @@ static void print_json(FILE *out, const fm_estimator *e, const fm_result *r,
   json_residuals(out, r);
   json_robust(out, r);
   json_options(out, e);
+  if (rec)
+    cli_reconstruction_json(out, rec);
   fputs("  \"timing\": {\"estimate_seconds\": ", out);
   cli_json_number(out, seconds);
   fputs("}\n}\n", out);
@@ -388,12 +428,20 @@ static int read_covariances(const char *path, size_t n, double **cov1,
   return 1;
 }
 
+static fm_triangulation reconstruction_method(const run_options *opts)
+{
+  fm_triangulation method = FM_TRIANGULATE_OPTIMAL;
+  fm_triangulation_from_name(opts->triangulation, &method);
+  return method;
+}
+
 /* Reads the matches (and covariances), estimates F and prints it; returns
  * the exit code. */
 static int run(fm_estimator *e, const run_options *opts)
 {
   double *cov1 = NULL, *cov2 = NULL;
   cli_matches m;
+  cli_reconstruction rec;
   fm_result *r = NULL;
   fm_status status;
   double start;
@@ -408,12 +456,17 @@ static int run(fm_estimator *e, const run_options *opts)
     return CLI_EXIT_INPUT;
   }
   start = seconds_now();
+  memset(&rec, 0, sizeof rec);
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
     cli_error(prog, "%s: %s (%s)", opts->path ? opts->path : "<stdin>",
               fm_estimator_message(e), fm_status_string(status));
     /* Options that do not go together are a bad command line. */
     code = status == FM_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
+  } else if (opts->reconstruct &&
+             !cli_reconstruct(prog, r, m.x1, m.x2,
+                              reconstruction_method(opts), &rec)) {
+    code = CLI_EXIT_FAILURE;
   } else if (opts->mask && !write_mask(opts->mask, r)) {
     /* The mask first: a failed output leaves stdout empty, as failed
      * estimates do, so that a pipeline never takes F without its mask. */
@@ -421,13 +474,17 @@ static int run(fm_estimator *e, const run_options *opts)
   } else {
     double seconds = seconds_now() - start, F[9];
     if (opts->json) {
-      print_json(stdout, e, r, seconds);
+      print_json(stdout, e, r, opts->reconstruct ? &rec : NULL, seconds);
+    } else if (opts->reconstruct) {
+      cli_reconstruction_text(stdout, &rec);
     } else {
       fm_result_get_F(r, F);
       cli_print_matrix3(stdout, F);
     }
     if (opts->verbose)
       print_summary(stderr, r);
+    if (opts->verbose && opts->reconstruct)
+      cli_reconstruction_summary(stderr, &rec);
     if (fm_result_warning(r)[0])
       fprintf(stderr, "fmatrix: warning: %s: %s\n",
               opts->path ? opts->path : "<stdin>", fm_result_warning(r));
@@ -438,6 +495,7 @@ static int run(fm_estimator *e, const run_options *opts)
               fm_status_string(FM_STOP_MAXEVAL), fm_result_evaluations(r));
     code = CLI_EXIT_OK;
   }
+  cli_reconstruction_free(&rec);
   fm_result_free(r);
   free(cov1);
   free(cov2);
@@ -448,7 +506,7 @@ static int run(fm_estimator *e, const run_options *opts)
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, NULL, NULL, 0, 0};
+  run_options opts = {NULL, NULL, NULL, 0, 0, 0, NULL};
   int code;
   if (!e) {
     cli_error(prog, "out of memory");

@@ -40,7 +40,7 @@ if(FM_BUILD_CLI)
   set(FM_CLI_CASES help version golden pipeline nonlinear stdin json comments bad-lines
       binary-input write-errors locale
       missing-file too-few degenerate usage equals-form fmsynth mask
-      robust-json)
+      robust-json reconstruct affine)
   foreach(c ${FM_CLI_CASES})
     add_test(NAME cli_${c}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh

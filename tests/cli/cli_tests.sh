@@ -391,6 +391,56 @@ robust-json)
   ! grep -F '"inliers": ' out.txt | grep -qF '0' || fail "8point: an outlier in the mask"
   run "$fmatrix" --verbose --method 8point m.txt; expect_code 0
   ! grep -qF "inliers" err.txt || fail "8point: --verbose reports inliers" ;;
+reconstruct)
+  # Cameras and points in the JSON, the same points as text; every point of
+  # a clean scene in front of both cameras at a finite distance.
+  "$fmsynth" --n 30 --sigma 0.5 --seed 4 > m.txt
+  run "$fmatrix" --reconstruct --json m.txt; expect_code 0
+  python3 - out.txt <<'PY' || fail "reconstruction JSON"
+import json, sys
+r = json.load(open(sys.argv[1]))["reconstruction"]
+assert r["triangulation"] == "optimal"
+assert len(r["P1"]) == 3 and len(r["P2"][0]) == 4
+assert len(r["points"]) == 30 and len(r["points"][0]) == 4
+assert len(r["reprojection_errors"]) == 30 and r["flags"] == [0] * 30
+assert r["behind"] == 0 and r["at_infinity"] == 0
+assert 0.1 < r["mean_reprojection_error"] < 1
+PY
+  run "$fmatrix" --reconstruct --triangulation linear m.txt; expect_code 0
+  [ "$(grep -vc '^#' out.txt)" -eq 30 ] || fail "30 point lines expected"
+  grep -qF '# projective reconstruction, triangulation linear' out.txt ||
+    fail "no header"
+  # The reconstruction of affine cameras' matches by method affine.
+  "$fmsynth" --n 30 --sigma 0.5 --seed 4 --projection orthographic > a.txt
+  run "$fmatrix" --method affine --reconstruct a.txt; expect_code 0
+  # Bad command lines.
+  run "$fmatrix" --triangulation optimal m.txt; expect_code 2
+  expect_err "--triangulation goes with --reconstruct"
+  run "$fmatrix" --reconstruct --triangulation fast m.txt; expect_code 2
+  expect_err "--triangulation takes linear, iterative, nonlinear or optimal"
+  expect_no_stdout
+  run "$fmatrix" --reconstruct --triangulation; expect_code 2
+  # Too few matches: no reconstruction, exit 1.
+  head -5 m.txt > few.txt
+  run "$fmatrix" --reconstruct few.txt; expect_code 1
+  expect_no_stdout ;;
+affine)
+  # Affine cameras: the affine form, its inliers among outliers.
+  "$fmsynth" --n 100 --seed 2 --projection weak-perspective --outliers 0.3 > w.txt
+  run "$fmatrix" --method ransac-affine --json w.txt; expect_code 0
+  python3 - out.txt <<'PY' || fail "ransac-affine JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+F = d["F"]
+assert F[0][0] == F[0][1] == F[1][0] == F[1][1] == 0
+assert d["method"] == "ransac-affine" and d["inlier_count"] == 70
+PY
+  run "$fmatrix" --method affine w.txt; expect_code 0
+  "$fmsynth" --n 3 --seed 2 --projection orthographic > three.txt
+  run "$fmatrix" --method affine three.txt; expect_code 1
+  expect_err "method 'affine' needs at least 4 matches, got 3"
+  "$fmsynth" --projection orthographic --pan 0 --tilt 0 > none.txt
+  [ $? -eq 1 ] || fail "fmsynth: affine cameras of one direction" ;;
 *)
   fail "unknown case" ;;
 esac

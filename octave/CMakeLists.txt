@@ -16,7 +16,7 @@ message(STATUS "Octave front end: ${FM_MKOCTFILE}")
 
 set(FM_MEX_FUNCTIONS fm_estimate fm_synth fm_epipoles fm_epipolar_lines
     fm_distances fm_closest_singular fm_from_projections fm_from_motion
-    fm_options fm_version)
+    fm_options fm_version fm_cameras fm_triangulate)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(mex_cflags "-std=c99 -Wall -Wextra -pedantic")

@@ -4,7 +4,8 @@
  * score on the Sampson distance, which for an affine F is the orthogonal
  * distance in R^4 (the exact reprojection error); then the inliers within
  * option "threshold" and the orthogonal regression over them, repeated
- * until the inliers settle. */
+ * until the inliers settle, and a test that they are more than chance
+ * gathers. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +19,19 @@
 /* The inliers must spread beyond this many times their noise in a third
  * direction of R^4 to determine the hyperplane (the band of robust.c). */
 #define FMI_AFFINE_NOISE_SIGMAS 5.0
+
+/* Evidence against chance, a contrario (Moisan and Stival 2004): matches
+ * without a common geometry fall within the threshold of a hyperplane as
+ * densely as they lie beside it (between one and FMI_AFFINE_BESIDE
+ * thresholds away), and at least as densely as if they were spread evenly
+ * over the width of their bounding box along its normal. With that
+ * probability p for each of the n - 4 matches not in a sample, over the
+ * C(n, 4) samples that could have drawn a hyperplane, the expected number
+ * of hyperplanes that gather k or more matches by chance is
+ * C(n, 4) P(Binomial(n - 4, p) >= k - 4). It must be below one (their
+ * usual epsilon) for the inliers to count as found. */
+#define FMI_AFFINE_BESIDE 5.0
+#define FMI_AFFINE_LOG_FALSE_ALARMS 0.0
 
 /* The entries of F that vanish for affine cameras: F11, F12, F21, F22. */
 static const int zero_entries[4] = {0, 1, 3, 4};
@@ -125,6 +139,71 @@ static double inlier_sigma(const fm_result *r, const double F[9],
   return sqrt(sum / (double)(count - FMI_AFFINE_SAMPLE));
 }
 
+/* log C(n, k). */
+static double log_choose(double n, double k)
+{
+  return lgamma(n + 1) - lgamma(k + 1) - lgamma(n - k + 1);
+}
+
+/* log P(Binomial(n, p) >= k), summed from k up until the terms no longer
+ * matter (they fall geometrically beyond the mean). */
+static double log_binomial_tail(double n, double k, double p)
+{
+  double first, sum = 0, j;
+  if (k <= 0 || p >= 1)
+    return 0;
+  first = log_choose(n, k) + k * log(p) + (n - k) * log1p(-p);
+  for (j = k; j <= n; j++) {
+    double term = exp(log_choose(n, j) + j * log(p) + (n - j) * log1p(-p) -
+                      first);
+    sum += term;
+    if (term < 1e-17 * sum)
+      break;
+  }
+  return first + log(sum);
+}
+
+/* The width, pixels, of the matches' bounding box in R^4 along the unit
+ * normal of the pixel affine F. */
+static double box_width(const fm_result *r, const double F[9])
+{
+  const double normal[4] = {F[6], F[7], F[2], F[5]};
+  double width = 0, norm = 0;
+  int k;
+  for (k = 0; k < 4; k++) {
+    const double *x = k < 2 ? r->x1 : r->x2;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    size_t i;
+    for (i = 0; i < r->n; i++) {
+      lo = fmin(lo, x[2 * i + k % 2]);
+      hi = fmax(hi, x[2 * i + k % 2]);
+    }
+    width += fabs(normal[k]) * (hi - lo);
+    norm += normal[k] * normal[k];
+  }
+  return width / sqrt(norm);
+}
+
+/* log of the expected number of hyperplanes of the pixel affine F's
+ * quality that matches without a common geometry would give. */
+static double log_false_alarms(const fm_result *r, const double F[9],
+                               double tau, size_t count)
+{
+  double n = (double)r->n, beside = 0, width = box_width(r, F), p;
+  size_t i;
+  for (i = 0; i < r->n; i++) {
+    double d = fabs(fmi_sampson(F, &r->x1[2 * i], &r->x2[2 * i]));
+    beside += d > tau && d <= FMI_AFFINE_BESIDE * tau;
+  }
+  /* The band within the threshold is 2 tau wide, the two beside it
+   * 2 (FMI_AFFINE_BESIDE - 1) tau together. */
+  p = beside / (FMI_AFFINE_BESIDE - 1) / (n - FMI_AFFINE_SAMPLE);
+  p = fmin(1, fmax(p, width > 0 ? 2 * tau / width : 1));
+  return log_choose(n, FMI_AFFINE_SAMPLE) +
+         log_binomial_tail(n - FMI_AFFINE_SAMPLE,
+                           (double)count - FMI_AFFINE_SAMPLE, p);
+}
+
 /* Rounds of inliers and orthogonal regression from the search's F (pixels
  * in F); the final fit in est and r. */
 static fm_status fit_inliers(fm_estimator *self, fm_result *r, double F[9],
@@ -156,6 +235,15 @@ static fm_status fit_inliers(fm_estimator *self, fm_result *r, double F[9],
   if (status == FM_OK && count <= FMI_AFFINE_SAMPLE)
     status = FM_EDEGENERATE;
   if (status == FM_OK) {
+    double nfa = log_false_alarms(r, F, tau, count);
+    if (!(nfa < FMI_AFFINE_LOG_FALSE_ALARMS)) {
+      fmi_message_set(self->message, "the %zu matches within the threshold "
+                      "of the best affine F are no more than chance gathers "
+                      "(%.3g such hyperplanes expected from matches without "
+                      "a common geometry): the matches show no affine "
+                      "epipolar geometry", count, exp(nfa));
+      return FM_EDEGENERATE;
+    }
     r->sigma = inlier_sigma(r, F, r->inliers, count);
     if (!(report.spread > FMI_AFFINE_NOISE_SIGMAS * r->sigma))
       status = FM_EDEGENERATE;

@@ -206,6 +206,32 @@ static void test_bad_input(void)
   fm_estimator_free(e);
 }
 
+/* Matches without a common geometry: the best hyperplane gathers a few
+ * by chance, which is no affine F; 70 % of outliers still leave one. */
+static void test_chance(void)
+{
+  affine_scene s;
+  fm_result *r = NULL;
+  double F[9];
+  size_t i;
+  long long seed;
+  for (seed = 0; seed < 5; seed++) {
+    fmi_rng rng;
+    fmi_rng_init(&rng, (uint64_t)seed, 7);
+    for (i = 0; i < 2 * N; i++) {
+      s.x1[i] = 640 * fmi_rng_uniform(&rng);
+      s.x2[i] = 480 * fmi_rng_uniform(&rng);
+    }
+    CHECK_STATUS(run("ransac-affine", &s, N, F, NULL), FM_EDEGENERATE);
+    CHECK_STATUS(run("ransac-affine", &s, 20, F, NULL), FM_EDEGENERATE);
+  }
+  CHECK(make_affine(&s, "weak-perspective", N, 1, 0.7, 6));
+  CHECK_STATUS(run("ransac-affine", &s, N, F, &r), FM_OK);
+  CHECK(clean_error(&s, F) < 1);
+  CHECK(fm_result_inlier_count(r) >= 55 && fm_result_inlier_count(r) <= 65);
+  fm_result_free(r);
+}
+
 /* Subsamples of four need fewer draws (eq. 30). */
 static void test_samples_needed(void)
 {
@@ -220,6 +246,7 @@ int main(void)
   test_exact();
   test_accuracy();
   test_bad_input();
+  test_chance();
   test_samples_needed();
   return test_finish("test_affine");
 }

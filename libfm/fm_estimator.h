@@ -75,7 +75,9 @@
  *                   settle; sigma is their RMS distance with the fit's 4
  *                   degrees of freedom taken out. 5 distinct matches;
  *                   FM_EDEGENERATE when the inliers do not spread beyond
- *                   5 sigma in a third dimension.
+ *                   5 sigma in a third dimension, or are no more than
+ *                   matches without a common geometry gather by chance
+ *                   (an a-contrario test, see fmatrix(1)).
  * Coordinates are normalised inside every method (option "normalization",
  * Sect. 3.2.5) and F is mapped back to pixels.
  */

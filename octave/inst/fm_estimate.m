@@ -70,7 +70,8 @@
 %                   estimate under isotropic noise; 4 matches at least;
 %                   ransac-affine: its robust variant, 4-match subsamples
 %                   scored as ransac's, inliers within 'Threshold', then
-%                   the regression over them.
+%                   the regression over them; inliers no more numerous
+%                   than chance gathers are refused (fmatrix:degenerate).
 %   normalization   none|isotropic|affine (default isotropic)
 %                   coordinate normalisation before solving, Sect. 3.2.5.
 %   enforce-rank2   true|false (default true)

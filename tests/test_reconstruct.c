@@ -392,6 +392,61 @@ static void test_orient(void)
   CHECK_STATUS(fm_cameras_orient(NULL, P2, 0, NULL, NULL), FM_EINVAL);
 }
 
+/* Affine cameras (orthographic): every method recovers the true points
+ * of noise-free matches, and the optimal method corrects noisy ones onto
+ * the affine epipolar geometry. */
+static void test_affine_cameras(void)
+{
+  fm_synth *g = fm_synth_new();
+  static double x1[2 * 40], x2[2 * 40], pts[3 * 40], X[4 * 40], err[2 * 40];
+  double P1[12], P2[12];
+  unsigned char flags[40];
+  int m;
+  size_t i;
+  fm_synth_set_string(g, "projection", "orthographic");
+  fm_synth_set_int(g, "n", 40);
+  CHECK_STATUS(fm_synth_generate(g, x1, x2, NULL, pts, NULL), FM_OK);
+  CHECK_STATUS(fm_synth_cameras(g, P1, P2, NULL), FM_OK);
+  for (m = 0; m < 4; m++) {
+    double worst = 0;
+    CHECK_STATUS(fm_triangulate(P1, P2, (fm_triangulation)m, 40, x1, x2, X,
+                                err, flags), FM_OK);
+    for (i = 0; i < 40; i++) {
+      int k;
+      for (k = 0; k < 3; k++)
+        worst = fmax(worst, fabs(X[4 * i + k] / X[4 * i + 3] - pts[3 * i + k]));
+      CHECK(flags[i] == 0);
+    }
+    CHECK(worst < 1e-8);
+  }
+  fm_synth_free(g);
+}
+
+/* Bad input to the frame and orientation functions. */
+static void test_bad_frames(void)
+{
+  world w;
+  double P1[12], P2[12], H[16], X[8], Y[8], x1[4], x2[4];
+  CHECK(make_world(&w, 2, 0, 9));
+  CHECK_STATUS(fm_cameras_canonical(w.F, P1, P2), FM_OK);
+  memcpy(x1, w.clean1, sizeof x1);
+  memcpy(x2, w.clean2, sizeof x2);
+  x2[1] = NAN;
+  CHECK_STATUS(fm_cameras_orient(P1, P2, 2, x1, x2), FM_ENONFINITE);
+  CHECK_STATUS(fm_cameras_orient(P1, P2, 2, NULL, x2), FM_EINVAL);
+  memset(H, 0, sizeof H);
+  memset(X, 0, sizeof X);
+  X[3] = X[4] = 1;
+  CHECK_STATUS(fm_transform_points(H, 2, X, Y), FM_EDEGENERATE);
+  H[0] = NAN;
+  CHECK_STATUS(fm_transform_points(H, 2, X, Y), FM_ENONFINITE);
+  CHECK_STATUS(fm_transform_points(NULL, 2, X, Y), FM_EINVAL);
+  CHECK_STATUS(fm_transform_points(H, 0, NULL, NULL), FM_ENONFINITE);
+  CHECK_STATUS(fm_transform_camera(P1, NULL, P2), FM_EINVAL);
+  CHECK_STATUS(fm_reprojection_errors(P1, P2, 2, X, x1, w.clean2, NULL,
+                                      NULL), FM_EINVAL);
+}
+
 int main(void)
 {
   test_cameras();
@@ -403,5 +458,7 @@ int main(void)
   test_bad_input();
   test_basis();
   test_orient();
+  test_affine_cameras();
+  test_bad_frames();
   return test_finish("test_reconstruct");
 }

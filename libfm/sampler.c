@@ -1,7 +1,7 @@
-/* Samplers of the robust methods: which 7 matches (or the minimal
- * number of another solver) subsample number k takes. Every subsample is a pure function of (seed, k), drawn from its
- * own random stream, so a run does not depend on how the subsamples are
- * split over threads. */
+/* Samplers of the robust methods: which 7 matches (or the minimal number
+ * of another solver) subsample number k takes. Every subsample is a pure
+ * function of (seed, k), drawn from its own random stream, so a run does
+ * not depend on how the subsamples are split over threads. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

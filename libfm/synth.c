@@ -95,14 +95,16 @@ static double scene_depth(const fm_synth *self)
  * P is (0, 0, 0, 1). Weak perspective takes m = focal / (depth of the
  * scene's centre in this camera), orthographic m = focal / (that depth of
  * camera 1) for both cameras. */
-static void affine_projection(const fm_synth *self, const double R[9],
-                              const double C[3], int weak, double P[12])
+static int affine_projection(const fm_synth *self, const double R[9],
+                             const double C[3], int weak, double P[12])
 {
   double K[9], d = scene_depth(self), m, RC[3];
   int i, j;
   intrinsics(self, K);
   if (weak) /* the depth of (0, 0, d) in this camera: r3 . (X - C) */
     d = R[6] * -C[0] + R[7] * -C[1] + R[8] * (d - C[2]);
+  if (!(d > 0))
+    return 0;
   m = K[0] / d;
   fmi_mul3v(R, C, RC);
   for (i = 0; i < 2; i++) {
@@ -112,6 +114,7 @@ static void affine_projection(const fm_synth *self, const double R[9],
   }
   P[8] = P[9] = P[10] = 0;
   P[11] = 1;
+  return 1;
 }
 
 static int projection_kind(const fm_synth *self)
@@ -137,9 +140,13 @@ fm_status fm_synth_cameras(fm_synth *self, double P1[12], double P2[12],
   if (kind == FMI_PROJ_PERSPECTIVE) {
     projection(K, I, origin, Q1);
     projection(K, R, C2, Q2);
-  } else {
-    affine_projection(self, I, origin, kind == FMI_PROJ_WEAK_PERSPECTIVE, Q1);
-    affine_projection(self, R, C2, kind == FMI_PROJ_WEAK_PERSPECTIVE, Q2);
+  } else if (!affine_projection(self, I, origin,
+                                kind == FMI_PROJ_WEAK_PERSPECTIVE, Q1) ||
+             !affine_projection(self, R, C2,
+                                kind == FMI_PROJ_WEAK_PERSPECTIVE, Q2)) {
+    fmi_message_set(self->message, "the scene's centre is not in front of "
+                    "camera 2: its weak-perspective scale is undefined");
+    return FM_EDEGENERATE;
   }
   status = fm_from_projections(Q1, Q2, G);
   if (status != FM_OK) {

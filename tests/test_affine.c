@@ -80,6 +80,12 @@ static void test_scenes(void)
     fm_synth_set_string(g, "projection", kinds[k]);
     CHECK_STATUS(fm_synth_cameras(g, P1, P2, NULL), FM_OK);
     CHECK(P1[8] == 0 && P1[10] == 0 && P2[11] == 1 && P2[9] == 0);
+    /* The scene's centre behind camera 2: no weak-perspective scale. */
+    if (k == 1) {
+      fm_synth_set_double(g, "baseline-z", 20);
+      CHECK_STATUS(fm_synth_cameras(g, P1, P2, NULL), FM_EDEGENERATE);
+      fm_synth_set_double(g, "baseline-z", 0.2);
+    }
     /* Same viewing direction: no F. */
     fm_synth_set_double(g, "pan", 0);
     fm_synth_set_double(g, "tilt", 0);

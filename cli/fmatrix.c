@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "batch.h"
+#include "reconstruct.h"
 #include "cli_common.h"
 #include "json_report.h"
 
@@ -44,6 +45,13 @@ static void usage(FILE *out)
           "              of the list (with \"file\" and \"exit_status\", and\n"
           "              \"error\" for a pair that failed), pairs spread over\n"
           "              --threads cores; works under GNU parallel --pipe\n"
+          "  --reconstruct\n"
+          "              print a projective reconstruction instead of F: the\n"
+          "              canonical cameras of F and every match triangulated\n"
+          "              (in the JSON: \"reconstruction\")\n"
+          "  --triangulation NAME\n"
+          "              how --reconstruct triangulates: linear, iterative,\n"
+          "              nonlinear or optimal (default optimal)\n"
           "  --help      print this help and exit\n"
           "  --version   print the version and exit\n"
           "\nExit status: 0 success, 1 estimation failed (too few matches,\n"
@@ -54,7 +62,8 @@ static void usage(FILE *out)
 
 typedef struct run_options {
   const char *path, *covariances, *mask, *batch;
-  int json, verbose;
+  int json, verbose, reconstruct;
+  const char *triangulation;
   unsigned char *given; /* per estimator option: set on the command line */
 } run_options;
 
@@ -66,6 +75,27 @@ static fm_status set_estimator(void *e, const char *name, const char *value)
 static const char *estimator_message(const void *e)
 {
   return fm_estimator_message(e);
+}
+
+/* --triangulation names a method and goes with --reconstruct; returns -1
+ * to go on, or the exit code. */
+static int check_triangulation(run_options *opts)
+{
+  fm_triangulation method;
+  if (!opts->triangulation) {
+    opts->triangulation = "optimal";
+    return -1;
+  }
+  if (fm_triangulation_from_name(opts->triangulation, &method) != FM_OK) {
+    cli_error(prog, "--triangulation takes linear, iterative, nonlinear or "
+              "optimal, not '%s'", opts->triangulation);
+    return CLI_EXIT_USAGE;
+  }
+  if (!opts->reconstruct) {
+    cli_error(prog, "--triangulation goes with --reconstruct");
+    return CLI_EXIT_USAGE;
+  }
+  return -1;
 }
 
 /* Parses the command line into e and opts; returns -1 to go on, or the exit
@@ -96,6 +126,9 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     if (got == 0)
       got = cli_value_option(prog, "batch", "a list file or -", argc, argv,
                              &i, &opts->batch);
+    if (got == 0)
+      got = cli_value_option(prog, "triangulation", "a method name", argc,
+                             argv, &i, &opts->triangulation);
     if (got != 0) {
       if (got < 0)
         return CLI_EXIT_USAGE;
@@ -109,6 +142,10 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
       if (got < 0)
         return CLI_EXIT_USAGE;
       opts->verbose = 1;
+    } else if ((got = cli_flag_option(prog, "reconstruct", arg)) != 0) {
+      if (got < 0)
+        return CLI_EXIT_USAGE;
+      opts->reconstruct = 1;
     } else if (strcmp(arg, "--") == 0 && i + 1 < argc && !opts->path) {
       opts->path = argv[++i];
     } else if ((arg[0] != '-' || strcmp(arg, "-") == 0) && !opts->path) {
@@ -123,11 +160,13 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
     i++;
   }
   if (opts->batch && (opts->path || opts->mask || opts->covariances ||
-                      opts->verbose)) {
+                      opts->verbose || opts->reconstruct)) {
     cli_error(prog, "--batch takes its files from the list: no FILE, "
-              "--mask, --covariances or --verbose");
+              "--mask, --covariances, --verbose or --reconstruct");
     return CLI_EXIT_USAGE;
   }
+  if ((i = check_triangulation(opts)) >= 0)
+    return i;
   /* The batch spreads its pairs over option threads, whatever the method. */
   if (opts->batch)
     opts->given[fm_options_find(FM_TABLE_ESTIMATOR, "threads")] = 0;
@@ -135,10 +174,18 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
 }
 
 
-/* --json: the fields of the result's report, one top-level field a line. */
-static int print_json(FILE *out, const fm_result *r)
+static void reconstruction_member(FILE *out, void *rec)
 {
-  if (!cli_json_report(out, r, 0)) {
+  cli_reconstruction_json(out, rec);
+}
+
+/* --json: the fields of the result's report, one top-level field a line,
+ * and the reconstruction when there is one. */
+static int print_json(FILE *out, const fm_result *r,
+                      const cli_reconstruction *rec)
+{
+  if (!cli_json_report_extra(out, r, 0, rec ? reconstruction_member : NULL,
+                             (void *)rec)) {
     cli_error(prog, "out of memory");
     return 0;
   }
@@ -298,12 +345,20 @@ static int read_covariances(const char *path, size_t n, double **cov1,
   return 1;
 }
 
+static fm_triangulation reconstruction_method(const run_options *opts)
+{
+  fm_triangulation method = FM_TRIANGULATE_OPTIMAL;
+  fm_triangulation_from_name(opts->triangulation, &method);
+  return method;
+}
+
 /* Reads the matches (and covariances), estimates F and prints it; returns
  * the exit code. */
 static int run(fm_estimator *e, const run_options *opts)
 {
   double *cov1 = NULL, *cov2 = NULL;
   cli_matches m;
+  cli_reconstruction rec;
   fm_result *r = NULL;
   fm_status status;
   int code;
@@ -316,6 +371,7 @@ static int run(fm_estimator *e, const run_options *opts)
     cli_matches_free(&m);
     return CLI_EXIT_INPUT;
   }
+  memset(&rec, 0, sizeof rec);
   cli_uncertainty_progress(e, stderr);
   status = fm_estimate_weighted(e, m.n, m.x1, m.x2, cov1, cov2, &r);
   if (status != FM_OK) {
@@ -323,6 +379,10 @@ static int run(fm_estimator *e, const run_options *opts)
               fm_estimator_message(e), fm_status_string(status));
     /* Options that do not go together are a bad command line. */
     code = status == FM_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
+  } else if (opts->reconstruct &&
+             !cli_reconstruct(prog, r, m.x1, m.x2,
+                              reconstruction_method(opts), &rec)) {
+    code = CLI_EXIT_FAILURE;
   } else if (opts->mask && !write_mask(opts->mask, r)) {
     /* The mask first: a failed output leaves stdout empty, as failed
      * estimates do, so that a pipeline never takes F without its mask. */
@@ -331,14 +391,18 @@ static int run(fm_estimator *e, const run_options *opts)
     double F[9];
     code = CLI_EXIT_OK;
     if (opts->json) {
-      if (!print_json(stdout, r))
+      if (!print_json(stdout, r, opts->reconstruct ? &rec : NULL))
         code = CLI_EXIT_FAILURE;
+    } else if (opts->reconstruct) {
+      cli_reconstruction_text(stdout, &rec);
     } else {
       fm_result_get_F(r, F);
       cli_print_matrix3(stdout, F);
     }
     if (opts->verbose)
       print_summary(stderr, r);
+    if (opts->verbose && opts->reconstruct)
+      cli_reconstruction_summary(stderr, &rec);
     if (fm_result_warning(r)[0])
       fprintf(stderr, "fmatrix: warning: %s: %s\n",
               opts->path ? opts->path : "<stdin>", fm_result_warning(r));
@@ -348,6 +412,7 @@ static int run(fm_estimator *e, const run_options *opts)
               "--max-evaluations)\n", opts->path ? opts->path : "<stdin>",
               fm_status_string(FM_STOP_MAXEVAL), fm_result_evaluations(r));
   }
+  cli_reconstruction_free(&rec);
   fm_result_free(r);
   free(cov1);
   free(cov2);
@@ -358,7 +423,7 @@ static int run(fm_estimator *e, const run_options *opts)
 int main(int argc, char **argv)
 {
   fm_estimator *e = fm_estimator_new();
-  run_options opts = {NULL, NULL, NULL, NULL, 0, 0, NULL};
+  run_options opts = {NULL, NULL, NULL, NULL, 0, 0, 0, NULL, NULL};
   int code;
   opts.given = calloc(fm_options_count(FM_TABLE_ESTIMATOR), 1);
   if (!e || !opts.given) {

@@ -10,6 +10,8 @@
 typedef struct json_writer {
   FILE *out;
   int one_line;
+  cli_json_extra extra; /* the last top-level members, or NULL */
+  void *extra_context;
   int depth;                  /* objects open */
   int count[JSON_MAX_DEPTH];  /* members written in each */
 } json_writer;
@@ -45,6 +47,10 @@ static void visit(void *context, const fm_report_item *item)
   json_writer *w = context;
   size_t k;
   if (item->kind == FM_REPORT_END) {
+    if (w->depth == 1 && w->extra) {
+      member(w, NULL);
+      w->extra(w->out, w->extra_context);
+    }
     if (w->depth == 1 && !w->one_line)
       fputc('\n', w->out);
     fputc('}', w->out);
@@ -106,11 +112,19 @@ static void visit(void *context, const fm_report_item *item)
   }
 }
 
-int cli_json_report(FILE *out, const fm_result *r, int one_line)
+int cli_json_report_extra(FILE *out, const fm_result *r, int one_line,
+                          cli_json_extra extra, void *context)
 {
   json_writer w;
   w.out = out;
   w.one_line = one_line;
+  w.extra = extra;
+  w.extra_context = context;
   w.depth = 0;
   return fm_result_report(r, visit, &w) == FM_OK;
+}
+
+int cli_json_report(FILE *out, const fm_result *r, int one_line)
+{
+  return cli_json_report_extra(out, r, one_line, NULL, NULL);
 }

@@ -10,6 +10,7 @@
  *   fm_geometry.h   epipoles, epipolar lines, distances, F from cameras
  *   fm_synth.h      synthetic scenes with known F
  *   fm_report.h     every field of a result, by name (JSON, Octave)
+ *   fm_reconstruct.h  cameras from F, triangulation, projective basis
  */
 #ifndef FMATRIX_H
 #define FMATRIX_H
@@ -20,5 +21,6 @@
 #include "fm_geometry.h"
 #include "fm_synth.h"
 #include "fm_report.h"
+#include "fm_reconstruct.h"
 
 #endif /* FMATRIX_H */

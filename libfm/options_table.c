@@ -13,19 +13,21 @@
  * added to the lists of the options it reads. The sampling methods draw
  * subsamples; the refining ones iterate to a tolerance (lmeds and ransac in
  * their final refinement, the M-estimator in its reweighting). */
-#define FMI_SAMPLING_METHODS "lmeds|ransac"
+#define FMI_SAMPLING_METHODS "lmeds|ransac|ransac-affine"
 #define FMI_REFINING_METHODS "nonlinear|lmeds|m-estimator|ransac"
 
 static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_METHOD] = {
     "method", FM_OPTION_CHOICE, "ransac",
-    "7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac",
+    "7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac|"
+    "affine|ransac-affine",
     "estimation method: 7-point (Sect. 3.1), eigen 8-point (3.2.2), "
     "fixed-coefficient 8-point (3.2.1), analytic rank-2 (3.3), nonlinear "
     "minimisation of a criterion (3.4-3.6), least median of squares (3.7.2), "
     "M-estimator (3.7.1), or the default: robust sampling with a "
     "threshold-marginalised score, local optimisation, a plane degeneracy "
-    "test and a maximum-likelihood refinement of the inliers"},
+    "test and a maximum-likelihood refinement of the inliers; for affine "
+    "cameras (5.3), orthogonal regression and its robust variant"},
   [FMI_EST_NORMALIZATION] = {
     "normalization", FM_OPTION_CHOICE, "isotropic",
     "none|isotropic|affine|isotropic-rms",
@@ -81,9 +83,9 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "nonlinear|lmeds|ransac"},
   [FMI_EST_SEED] = {
     "seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
-    "seed of the random streams of the robust methods (lmeds, ransac) and "
-    "of uncertainty statistical (with every method); the rest is "
-    "deterministic",
+    "seed of the random streams of the robust methods (lmeds, ransac, "
+    "ransac-affine) and of uncertainty statistical (with every method); "
+    "the rest is deterministic",
     FMI_SAMPLING_METHODS},
   [FMI_EST_THREADS] = {
     "threads", FM_OPTION_INT, "1", "[0, 1024]",
@@ -94,8 +96,10 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
   [FMI_EST_THRESHOLD] = {
     "threshold", FM_OPTION_DOUBLE, "3", "[1e-9, 1e9]",
     "method ransac: largest residual, pixels (on option distance), that an "
-    "inlier may have; the score marginalises over every threshold below it",
-    "ransac"},
+    "inlier may have; the score marginalises over every threshold below it. "
+    "Method ransac-affine: the same on the orthogonal distance of Sect. 5.3, "
+    "and its inliers are the matches within it",
+    "ransac|ransac-affine"},
   [FMI_EST_CONFIDENCE] = {
     "confidence", FM_OPTION_DOUBLE, "0.99", "[0.5, 0.999999]",
     "probability that at least one subsample is free of outliers (eq. 30): "
@@ -140,12 +144,12 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "over the inliers at the end, or none; sampson, the maximum-likelihood "
     "criterion to first order, gives the estimates of reprojection (the "
     "exact one) to 1e-5 px at a fraction of the cost",
-    FMI_SAMPLING_METHODS},
+    "lmeds|ransac"},
   [FMI_EST_SORTED] = {
     "sorted", FM_OPTION_BOOL, "false", "true|false",
-    "method ransac: the matches come best first (e.g. by descriptor "
-    "distance); sample the best ones first (PROSAC)",
-    "ransac"},
+    "methods ransac and ransac-affine: the matches come best first (e.g. by "
+    "descriptor distance); sample the best ones first (PROSAC)",
+    "ransac|ransac-affine"},
   [FMI_EST_UNCERTAINTY] = {
     "uncertainty", FM_OPTION_CHOICE, "none", "none|analytic|statistical",
     "covariance of F and of the epipoles (Sect. 3.8): none, analytic "
@@ -193,6 +197,14 @@ static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
                          "nearest depth of the scene points from camera 1"},
   [FMI_SYN_DEPTH_MAX] = {"depth-max", FM_OPTION_DOUBLE, "8", "[1e-9, 1e9]",
                          "farthest depth of the scene points from camera 1"},
+  [FMI_SYN_PROJECTION] = {
+    "projection", FM_OPTION_CHOICE, "perspective",
+    "perspective|weak-perspective|orthographic",
+    "camera model: pinhole; weak perspective (each camera scales by focal "
+    "over the depth of the scene's centre, (depth-min + depth-max) / 2 from "
+    "camera 1, in its own frame); or orthographic (both cameras scale by "
+    "focal over that depth of camera 1). The affine models make the affine "
+    "F of Sect. 5.3"},
 };
 
 const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count)

@@ -4,7 +4,8 @@ set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
     test_cubic test_synth test_noise test_threads
     test_qr test_param test_criteria test_nonlinear test_nlopt_agreement
     test_null test_range test_robust test_option_readers
-    test_report test_uncertainty test_fdiff test_distances test_gric)
+    test_report test_uncertainty test_fdiff test_distances test_gric
+    test_reconstruct test_affine)
 add_library(fm_test_support STATIC scenes.c)
 target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
 target_include_directories(fm_test_support PRIVATE ${PROJECT_SOURCE_DIR}/libfm)
@@ -19,6 +20,7 @@ endforeach()
 
 target_link_libraries(test_qr PRIVATE PkgConfig::FM_LAPACKE)
 target_link_libraries(test_cubic PRIVATE PkgConfig::FM_LAPACKE)
+target_link_libraries(test_reconstruct PRIVATE PkgConfig::FM_LAPACKE)
 find_package(Threads REQUIRED)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 
@@ -41,7 +43,7 @@ if(FM_BUILD_CLI)
       binary-input write-errors locale
       missing-file too-few degenerate usage equals-form fmsynth mask
       robust-json option-not-read batch batch-parallel example-outliers
-      uncertainty fdiff fmscore gric)
+      uncertainty fdiff fmscore gric reconstruct affine)
   foreach(c ${FM_CLI_CASES})
     add_test(NAME cli_${c}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh

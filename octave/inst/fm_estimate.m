@@ -76,7 +76,7 @@
 %   refused (fmatrix:invalidOption, naming the methods that read it);
 %   fm_options lists them in its field methods. How the distances relate
 %   to OpenCV's and MATLAB's thresholds: `man fmatrix`, section DISTANCES.
-%   method 7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac (default ransac)
+%   method 7point|8point|8point-fixed|rank2|nonlinear|lmeds|m-estimator|ransac|affine|ransac-affine (default ransac)
 %                   7point: exact solution from 7 matches, Sect. 3.1;
 %                   8point: eigen analysis by SVD, Sect. 3.2.2, then rank 2;
 %                   8point-fixed: one coefficient fixed to 1, Sect. 3.2.1;
@@ -92,13 +92,21 @@
 %                   SPRT, local optimisation and a plane-and-parallax test,
 %                   the inliers and their noise from a mixture fit (the
 %                   search repeated at the band that noise needs), then
-%                   'Refine' over the inliers.
+%                   'Refine' over the inliers;
+%                   affine: for affine cameras, Sect. 5.3, the affine F
+%                   [0 0 a; 0 0 b; c d e] by orthogonal regression of the
+%                   matches (x1, y1, x2, y2), the maximum-likelihood
+%                   estimate under isotropic noise; 4 matches at least;
+%                   ransac-affine: its robust variant, 4-match subsamples
+%                   scored as ransac's, inliers within 'Threshold', then
+%                   the regression over them; inliers no more numerous
+%                   than chance gathers are refused (fmatrix:degenerate).
 %   normalization   none|isotropic|affine|isotropic-rms (default isotropic)
 %                   coordinate normalisation before solving, Sect. 3.2.5:
 %                   isotropic to mean distance sqrt(2) from the centroid
 %                   (the review, OpenCV), isotropic-rms to RMS distance
 %                   sqrt(2) (COLMAP, MATLAB: reproduces their estimates).
-%                   Not read by lmeds and ransac.
+%                   Not read by lmeds, ransac, affine and ransac-affine.
 %   enforce-rank2   true|false (default true)
 %                   closest rank-2 matrix after the linear 8-point solution.
 %   rank-tolerance  [0, 0.1] (default 1e-10)

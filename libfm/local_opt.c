@@ -13,6 +13,11 @@
 #define FMI_LO_INNER 10
 #define FMI_LO_SAMPLE 14
 #define FMI_LO_IRLS 4
+/* The reweighted fits take every k-th match, about this many in all: the
+ * local optimisation has only to reach the basin of the best F (Lebeda,
+ * Matas and Chum 2012 bound its least squares likewise); the final fit
+ * takes every inlier. */
+#define FMI_LO_ROWS 1000
 /* Stream numbers of the inner subsamples, apart from the outer ones. */
 #define FMI_LO_STREAM UINT64_C(0x4c4f000000000000)
 
@@ -46,9 +51,9 @@ static int reweighted_fit(const fmi_lo_context *c, const double F[9],
 {
   const fmi_matches *m = c->m;
   double R[81], *p1 = c->rows, *p2 = c->rows + 2 * m->n;
-  size_t i, k = 0;
+  size_t i, k = 0, stride = m->n > FMI_LO_ROWS ? m->n / FMI_LO_ROWS : 1;
   /* Only the matches of nonzero weight enter the design matrix. */
-  for (i = 0; i < m->n; i++) {
+  for (i = 0; i < m->n; i += stride) {
     double r2 = fmi_match_residual(c->score->residual, m, F, i);
     double w = sampson_row_weight(m, F, &m->u1[2 * i], &m->u2[2 * i],
                                   fmi_marginal_weight(r2, c->score->threshold));

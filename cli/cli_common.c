@@ -568,3 +568,21 @@ int cli_close_output(const char *prog, FILE *f, const char *name)
   }
   return 1;
 }
+
+int cli_read_F(const char *prog, const char *path, double F[9])
+{
+  double *rows;
+  size_t n;
+  if (!cli_read_numbers(prog, path, 3, "three entries of a row of F", NULL,
+                        &n, &rows))
+    return 0;
+  if (n != 3) {
+    cli_error(prog, "%s: %zu rows, but F has 3",
+              strcmp(path, "-") == 0 ? "<stdin>" : path, n);
+    free(rows);
+    return 0;
+  }
+  memcpy(F, rows, 9 * sizeof *F);
+  free(rows);
+  return 1;
+}

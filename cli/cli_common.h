@@ -51,6 +51,8 @@ typedef int (*cli_row_check)(const double *row, char *why, size_t size);
 int cli_read_numbers(const char *prog, const char *path, int columns,
                      const char *what, cli_row_check check, size_t *n,
                      double **values);
+/* Reads F, three lines of three numbers, from path ("-" for stdin). */
+int cli_read_F(const char *prog, const char *path, double F[9]);
 
 /* Reads "x1 y1 x2 y2" lines from path ("-" or NULL for stdin; '#' starts a
  * comment, blank lines are skipped). A line is text of at most CLI_MAX_LINE

@@ -168,25 +168,6 @@ static int parse_args(int argc, char **argv, run_options *opts)
   return -1;
 }
 
-/* Reads a 3 x 3 matrix from path. */
-static int read_F(const char *path, double F[9])
-{
-  double *rows;
-  size_t n;
-  if (!cli_read_numbers(prog, path, 3, "three entries of a row of F", NULL,
-                        &n, &rows))
-    return 0;
-  if (n != 3) {
-    cli_error(prog, "%s: %zu rows, but F has 3",
-              strcmp(path, "-") == 0 ? "<stdin>" : path, n);
-    free(rows);
-    return 0;
-  }
-  memcpy(F, rows, 9 * sizeof *F);
-  free(rows);
-  return 1;
-}
-
 static void print_json(FILE *out, const run_options *opts, double mean,
                        double spread, double max)
 {
@@ -213,7 +194,7 @@ static int run(const run_options *opts)
   int k;
   for (k = 0; k < 2; k++) {
     double unit[9];
-    if (!read_F(opts->paths[k], F[k]))
+    if (!cli_read_F(prog, opts->paths[k], F[k]))
       return CLI_EXIT_INPUT;
     if (fm_normalize_F(F[k], unit) != FM_OK) {
       cli_error(prog, "%s: F is zero: it has no epipolar geometry",

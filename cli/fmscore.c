@@ -76,25 +76,6 @@ static int parse_args(int argc, char **argv, run_options *opts)
   return -1;
 }
 
-/* Reads a 3 x 3 matrix from path. */
-static int read_F(const char *path, double F[9])
-{
-  double *rows;
-  size_t n;
-  if (!cli_read_numbers(prog, path, 3, "three entries of a row of F", NULL,
-                        &n, &rows))
-    return 0;
-  if (n != 3) {
-    cli_error(prog, "%s: %zu rows, but F has 3",
-              strcmp(path, "-") == 0 ? "<stdin>" : path, n);
-    free(rows);
-    return 0;
-  }
-  memcpy(F, rows, 9 * sizeof *F);
-  free(rows);
-  return 1;
-}
-
 typedef struct stats {
   double mean, rms, median, max;
 } stats;
@@ -228,7 +209,7 @@ static int run(const run_options *opts)
   double F[9];
   cli_matches m;
   int code;
-  if (!read_F(opts->F_path, F) || !cli_read_matches(prog, opts->path, &m))
+  if (!cli_read_F(prog, opts->F_path, F) || !cli_read_matches(prog, opts->path, &m))
     return CLI_EXIT_INPUT;
   if (m.n == 0) {
     cli_error(prog, "%s: no matches to score",

@@ -91,20 +91,7 @@ static fm_status sample(fm_estimator *self, fm_result *r,
   if (status == FM_OK)
     status = fmi_search(m, &cfg, rep);
   fmi_sampler_free(&sampler);
-  if (status != FM_OK) {
-    fmi_message_set(self->message, "out of memory");
-    return status;
-  }
-  r->samples = rep->drawn;
-  r->degenerate_samples = rep->degenerate;
-  fmi_set_stop_reason(r, rep->stop);
-  if (!(rep->best.score < HUGE_VAL)) {
-    fmi_message_set(self->message, "every one of the %lld subsamples was "
-                    "degenerate: the matches do not determine the affine F",
-                    rep->drawn);
-    return FM_EDEGENERATE;
-  }
-  return FM_OK;
+  return fmi_search_outcome(self, r, rep, status, "the affine F");
 }
 
 /* Flags the matches within tau (pixels) of the pixel F; returns their

@@ -885,5 +885,11 @@ fm_status fmi_affine_robust(fm_estimator *self, fm_result *r,
                             fmi_normalized_F *est);
 /* The text of FMI_STOP_* into r->stop_reason (robust.c). */
 void fmi_set_stop_reason(fm_result *r, int stop);
+/* After fmi_search returned status into rep: the counts and stop reason in
+ * r, and the message of a failure (out of memory, or every subsample
+ * degenerate: "the matches do not determine MODEL"). */
+fm_status fmi_search_outcome(fm_estimator *self, fm_result *r,
+                             const fmi_search_report *rep, fm_status status,
+                             const char *model);
 
 #endif /* FM_INTERNAL_H */

@@ -220,6 +220,13 @@ static fm_status search(fm_estimator *self, fm_result *r,
     status = fmi_search(m, cfg, rep);
   }
   fmi_sampler_free(&sampler);
+  return fmi_search_outcome(self, r, rep, status, "F");
+}
+
+fm_status fmi_search_outcome(fm_estimator *self, fm_result *r,
+                             const fmi_search_report *rep, fm_status status,
+                             const char *model)
+{
   if (status != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     return status;
@@ -229,8 +236,8 @@ static fm_status search(fm_estimator *self, fm_result *r,
   fmi_set_stop_reason(r, rep->stop);
   if (!(rep->best.score < HUGE_VAL)) {
     fmi_message_set(self->message, "every one of the %lld subsamples was "
-                    "degenerate: the matches do not determine F",
-                    rep->drawn);
+                    "degenerate: the matches do not determine %s",
+                    rep->drawn, model);
     return FM_EDEGENERATE;
   }
   return FM_OK;

@@ -30,26 +30,6 @@ static fm_status rank2_pseudo_inverse(const double F[9], double P[9])
   return FM_OK;
 }
 
-/* cov_h = J Lambda_F J^T for the 3 x 9 Jacobian J. */
-static void sandwich3x9(const double J[27], const double cov_F[81],
-                        double cov[9])
-{
-  double JC[27];
-  int a, b, e, f;
-  for (a = 0; a < 3; a++)
-    for (f = 0; f < 9; f++) {
-      JC[9 * a + f] = 0;
-      for (e = 0; e < 9; e++)
-        JC[9 * a + f] += J[9 * a + e] * cov_F[9 * e + f];
-    }
-  for (a = 0; a < 3; a++)
-    for (b = 0; b < 3; b++) {
-      cov[3 * a + b] = 0;
-      for (f = 0; f < 9; f++)
-        cov[3 * a + b] += JC[9 * a + f] * J[9 * b + f];
-    }
-}
-
 int fmi_epipole_status(const double e[3], const double cov_h[9])
 {
   /* The confidence region of the unit epipole, an ellipse in the tangent
@@ -100,8 +80,8 @@ fm_status fmi_epipole_covariances(const fm_result *r, fmi_uncertainty *u)
         J1[9 * a + 3 * i + j] = -P[3 * a + i] * e1[j];
         J2[9 * a + 3 * i + j] = -P[3 * j + a] * e2[i];
       }
-  sandwich3x9(J1, u->cov_F, u->cov_e_h[0]);
-  sandwich3x9(J2, u->cov_F, u->cov_e_h[1]);
+  fmi_propagate(3, 9, J1, u->cov_F, u->cov_e_h[0]);
+  fmi_propagate(3, 9, J2, u->cov_F, u->cov_e_h[1]);
   for (a = 0; a < 2; a++) {
     const double *e = a == 0 ? e1 : e2;
     u->epipole_status[a] = fmi_epipole_status(e, u->cov_e_h[a]);
@@ -262,7 +242,7 @@ fm_status fm_result_epipolar_band(const fm_result *self, int image,
     return FM_EDEGENERATE; /* x is the epipole: it has no epipolar line */
   for (a = 0; a < 3; a++)
     l[a] /= norm;
-  sandwich3x9(J, u->cov_F, raw);
+  fmi_propagate(3, 9, J, u->cov_F, raw);
   for (a = 0; a < 3; a++)
     for (b = 0; b < 3; b++)
       P[3 * a + b] = (a == b) - l[a] * l[b];

@@ -282,6 +282,11 @@ extern const double fmi_identity3[9];
 
 double fmi_det3(const double A[9]);
 void fmi_mul3(const double A[9], const double B[9], double C[9]);
+/* out = J C J^T (rows x rows) for J rows x cols and C cols x cols, all
+ * row-major, rows and cols at most 9: a covariance propagated to first
+ * order. */
+void fmi_propagate(int rows, int cols, const double *J, const double *C,
+                   double *out);
 void fmi_transpose3(const double A[9], double At[9]);
 void fmi_mul3v(const double A[9], const double v[3], double out[3]);
 /* The cofactors C_ij of a 3x3 matrix, which are also d det / d A_ij. */

@@ -166,3 +166,22 @@ void fmi_null_vector9(double (*A)[9], int rank, const int pivot[],
   for (r = 0; r < rank; r++)
     f[pivot[r]] = -A[r][free_col];
 }
+
+void fmi_propagate(int rows, int cols, const double *J, const double *C,
+                   double *out)
+{
+  double JC[9 * 9];
+  int a, b, e, f;
+  for (a = 0; a < rows; a++)
+    for (f = 0; f < cols; f++) {
+      JC[cols * a + f] = 0;
+      for (e = 0; e < cols; e++)
+        JC[cols * a + f] += J[cols * a + e] * C[cols * e + f];
+    }
+  for (a = 0; a < rows; a++)
+    for (b = 0; b < rows; b++) {
+      out[rows * a + b] = 0;
+      for (f = 0; f < cols; f++)
+        out[rows * a + b] += JC[cols * a + f] * J[cols * b + f];
+    }
+}

@@ -354,26 +354,6 @@ static void pixel_jacobian(const double T1[9], const double T2[9],
   }
 }
 
-/* Lambda_F = D Lambda_p D^T. */
-static void propagate_to_F(const double D[63], const double cov_p[49],
-                           double cov_F[81])
-{
-  double DC[63];
-  int e, f, k, q;
-  for (e = 0; e < 9; e++)
-    for (k = 0; k < 7; k++) {
-      DC[7 * e + k] = 0;
-      for (q = 0; q < 7; q++)
-        DC[7 * e + k] += D[7 * e + q] * cov_p[7 * q + k];
-    }
-  for (e = 0; e < 9; e++)
-    for (f = 0; f < 9; f++) {
-      cov_F[9 * e + f] = 0;
-      for (k = 0; k < 7; k++)
-        cov_F[9 * e + f] += DC[7 * e + k] * D[7 * f + k];
-    }
-}
-
 /* The covariance of the parameters in the best map of the normalised F,
  * and of F in pixels. */
 static fm_status propagate(const fm_result *r, const normalised_problem *np,
@@ -404,7 +384,7 @@ static fm_status propagate(const fm_result *r, const normalised_problem *np,
     u->cov_p[k] *= sigma * sigma;
   u->has_parameters = 1;
   pixel_jacobian(np->T1, np->T2, Fm, Jmap, r->F[0], D);
-  propagate_to_F(D, u->cov_p, u->cov_F);
+  fmi_propagate(9, 7, D, u->cov_p, u->cov_F);
   memcpy(u->mean_F, r->F[0], sizeof u->mean_F);
   return fmi_all_finite(81, u->cov_F) ? FM_OK : FM_ENUMERIC;
 }

@@ -15,7 +15,7 @@ one, and "default" for the libfm configurations at their own threshold.
 usage: compare_peers.py LIB [--libfm CONFIG ...] [--peers LIST]
        [--thresholds 0.5,1,2,3] [--seeds 10] [--data DIR] [--out FILE.md]
        [--first-seed S] [--pair-threshold T] [--confidence P]
-       [--max-iterations N] [--quick]
+       [--max-iterations N] [--quick] [--per-threshold]
 CONFIG is a method and options set by name, e.g. "lmeds" or
 "magsac:threshold=1,confidence=0.999".
 """
@@ -105,6 +105,8 @@ def main():
     ap.add_argument("--confidence", type=float, default=0.99)
     ap.add_argument("--max-iterations", type=int, default=10000)
     ap.add_argument("--quick", action="store_true", help="3 seeds, thresholds 1,3")
+    ap.add_argument("--per-threshold", action="store_true",
+                    help="also a per-pair table at each threshold, every method at it")
     a = ap.parse_args()
     if a.quick:
         a.seeds, a.thresholds = 3, "1,3"
@@ -173,6 +175,15 @@ def main():
     for name, _, _, m, _ in pairs:
         cells = [fmt(statistics.median(pick[lab][0][name])) for lab in labels]
         w(f"| {name} | {len(m)} | " + " | ".join(cells) + " |")
+    if a.per_threshold:
+        for t in thresholds:
+            at = [lab for lab in labels if t in results[lab]]
+            w(f"\nPer pair at {t:g} px: median error over the seeds (px).\n")
+            w("| pair | n | " + " | ".join(at) + " |")
+            w("|---" * (len(at) + 2) + "|")
+            for name, _, _, m, _ in pairs:
+                cells = [fmt(statistics.median(results[lab][t][0][name])) for lab in at]
+                w(f"| {name} | {len(m)} | " + " | ".join(cells) + " |")
     text = "\n".join(out) + "\n"
     if a.out:
         with open(a.out, "w") as f:

@@ -672,6 +672,24 @@ static double next_band(double tau, double cap, const ransac_fit *best)
   return band;
 }
 
+/* The band of one narrower search after the first at tau (0 when there is
+ * none): the marginal score at a band much wider than the noise lets near
+ * outliers in and can prefer a wrong F, and at the cap no wider band is
+ * left to try. When a fit determines F and tau exceeds FMI_BAND_GROWTH
+ * times the band the noise of it or of the search's winner (sigma) needs,
+ * that band; when no fit determines F and tau is at the cap, a band
+ * FMI_BAND_GROWTH^2 times narrower. */
+static double narrower_band(double tau, double cap, const ransac_fit *best,
+                            double sigma)
+{
+  double needed;
+  if (!(best->loglik > -HUGE_VAL))
+    return tau < cap ? 0 : tau / (FMI_BAND_GROWTH * FMI_BAND_GROWTH);
+  needed = FMI_NOISE_SIGMAS *
+           (sigma > 0 ? fmin(sigma, best->sigma) : best->sigma);
+  return tau > FMI_BAND_GROWTH * needed ? needed : 0;
+}
+
 /* The best fit (its mask in best_mask) into r. */
 static void install_fit(fm_estimator *self, fm_result *r,
                         const fmi_matches *m, const ransac_fit *best,
@@ -696,8 +714,11 @@ static void install_fit(fm_estimator *self, fm_result *r,
  * from the score, and a subset that fits more tightly can then win the
  * search (a dominant plane and a few matches off it, say); so the search
  * runs again at bands FMI_BAND_GROWTH times wider (next_band), up to
- * FMI_SEARCHES searches within max-iterations in all. Of the fits that
- * determine F, the likeliest is kept (a wider band's by a margin). */
+ * FMI_SEARCHES searches within max-iterations in all; and a threshold far
+ * above the noise lets near false matches into the score, so after the
+ * first search one narrower band may come first (narrower_band). Of the
+ * fits that determine F, the likeliest is kept (a later band's by a
+ * margin). */
 static fm_status ransac(fm_estimator *self, fm_result *r,
                         const fmi_matches *m, double *scratch)
 {
@@ -711,6 +732,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   long long drawn = 0, degenerate = 0;
   unsigned char *best_mask = malloc(m->n);
   ransac_fit best;
+  double narrow;
   fm_status status = best_mask ? FM_OK : FM_ENOMEM, first = FM_OK;
   int k;
   best.loglik = -HUGE_VAL;
@@ -727,7 +749,8 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     budget -= r->samples;
     if (k == 0)
       first = status;
-    tau = next_band(tau, cap, &best);
+    narrow = k == 0 ? narrower_band(tau, cap, &best, sigma) : 0;
+    tau = narrow > 0 ? narrow : next_band(tau, cap, &best);
   }
   if (status != FM_ENOMEM && best.loglik > -HUGE_VAL) {
     install_fit(self, r, m, &best, best_mask);

@@ -89,6 +89,42 @@ static void box_at_every_threshold(const char *dir)
   free(d);
 }
 
+/* booksh: at a threshold well above the matches' noise, the score of the
+ * first search lets near false matches in and prefers an F about 20 px off
+ * the verified points; the default method must still find the pair's F. */
+static void booksh_wide_threshold(const char *dir)
+{
+  static double x1[2 * MAX_MATCHES], x2[2 * MAX_MATCHES];
+  double g1[2 * MAX_POINTS], g2[2 * MAX_POINTS], d[MAX_POINTS], F[9];
+  double mean = 0;
+  char path[1024];
+  fm_estimator *e;
+  fm_result *r = NULL;
+  int n, ng, i;
+  snprintf(path, sizeof path, "%s/booksh.matches", dir);
+  n = read_points_max(path, x1, x2, MAX_MATCHES);
+  snprintf(path, sizeof path, "%s/booksh.gt", dir);
+  ng = read_points(path, g1, g2);
+  CHECK(n > 30 && ng >= 9);
+  if (!(n > 30 && ng >= 9))
+    return;
+  e = fm_estimator_new();
+  fm_estimator_set_double(e, "threshold", 10);
+  CHECK_STATUS(fm_estimate(e, (size_t)n, x1, x2, &r), FM_OK);
+  if (r) {
+    fm_result_get_F(r, F);
+    CHECK_STATUS(fm_distances(F, FM_DISTANCE_SYMMETRIC, (size_t)ng, g1, g2,
+                              d), FM_OK);
+    for (i = 0; i < ng; i++)
+      mean += d[i] / ng;
+    printf("booksh, threshold 10 px: mean symmetric distance of the "
+           "verified points %.2f px\n", mean);
+    CHECK(mean < 5.0);
+  }
+  fm_result_free(r);
+  fm_estimator_free(e);
+}
+
 int main(int argc, char **argv)
 {
   char path[1024], name[128];
@@ -131,6 +167,7 @@ int main(int argc, char **argv)
   fclose(index);
   CHECK(pairs == 16);
   box_at_every_threshold(argv[1]);
+  booksh_wide_threshold(argv[1]);
   if (pairs) {
     printf("average over %d pairs: %.3f px\n", pairs, total / pairs);
     CHECK(total / pairs < 1.2);

@@ -491,6 +491,39 @@ static void test_threshold_insensitive(void)
   }
 }
 
+/* A threshold at or beyond the largest band the search uses (a share of
+ * the images' extent) lets many false matches into the score, whose best
+ * F may then be wrong; a narrower search still finds the scene's F, with
+ * no claim of a degenerate scene. */
+static void test_threshold_beyond_cap(void)
+{
+  static const double thresholds[] = {40, 1000};
+  double reference;
+  int k;
+  make_scene(&noisy, SCENE_GENERAL, 200, 1, 0.5, 7);
+  make_scene(&clean, SCENE_GENERAL, 200, 0, 0, 7);
+  reference = inlier_fit_error(&noisy, &clean);
+  for (k = 0; k < 2; k++) {
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = NULL;
+    double F[9];
+    fm_status status;
+    fm_estimator_set_double(e, "threshold", thresholds[k]);
+    status = fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r);
+    CHECK_STATUS(status, FM_OK);
+    if (status == FM_OK) {
+      fm_result_get_F(r, F);
+      if (!(truth_error(F, &clean) <= 2 * reference))
+        fprintf(stderr, "threshold %g: error %g px, the 8-point on the "
+                "true inliers %g px\n", thresholds[k],
+                truth_error(F, &clean), reference);
+      CHECK(truth_error(F, &clean) <= 2 * reference);
+    }
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+}
+
 /* PROSAC (option sorted): with the matches best first it samples them
  * first, and still finds F when the order is only roughly right. */
 static void test_sorted(void)
@@ -549,6 +582,7 @@ int main(void)
   test_threshold_below_parallax_noise();
   test_undetermined();
   test_threshold_insensitive();
+  test_threshold_beyond_cap();
   test_sorted();
   test_default_is_ransac();
   return test_finish("test_robust");

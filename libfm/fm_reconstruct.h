@@ -23,9 +23,11 @@ extern "C" {
  * P2 = [[e2]_x F + e2 v^T | lambda e2], e2 the unit epipole of image 2
  * (F^T e2 = 0, as fm_epipoles gives it). v NULL stands for (0, 0, 0);
  * v = 0 and lambda = 1 is the canonical pair. The F of the pair
- * (fm_from_projections) is F again. FM_EINVAL for NULL outputs, a
- * non-finite F, v or lambda, or lambda = 0; FM_EDEGENERATE when F has rank
- * below 2. */
+ * (fm_from_projections) is F again when F has rank 2; a rank-3 F is
+ * accepted (as fm_epipoles accepts it) and the pair's F is then the
+ * closest rank-2 matrix to F (Sect. 3.2.3), not F. FM_EINVAL for NULL
+ * outputs, a non-finite F, v or lambda, or lambda = 0; FM_EDEGENERATE when
+ * F has rank below 2. */
 FM_API fm_status fm_cameras_from_F(const double F[9], const double v[3],
                                    double lambda, double P1[12],
                                    double P2[12]);

@@ -106,29 +106,47 @@ static double homography_gric(const fmi_matches *sub, const double H[9],
  * 70 % with probability 0.99: log(0.01) / log(1 - 0.7^4). */
 #define FMI_GRIC_PLANE_SAMPLES 17
 
-/* Every k-th match of sub (k = ceil(n / FMI_GRIC_FIT_MATCHES)) into few,
- * their coordinates in buffer (4 FMI_GRIC_FIT_MATCHES doubles). */
-static void spread_subset(const fmi_matches *sub, double *buffer,
-                          fmi_matches *few)
+/* The stream of the subset's draws, apart from the planes'. */
+#define FMI_GRIC_SUBSET_STREAM UINT64_C(0x4753000000000000)
+
+/* At most FMI_GRIC_FIT_MATCHES matches of sub drawn at random (a partial
+ * Fisher-Yates shuffle of pool, n indices of room, from the streams of
+ * seed; every match when there are no more) into few, their coordinates
+ * in buffer (4 FMI_GRIC_FIT_MATCHES doubles). Random rather than every
+ * k-th: matches in a structured order (a plane's, then the rest's) would
+ * otherwise give a biased subset. */
+static void random_subset(const fmi_matches *sub, uint64_t seed,
+                          size_t *pool, double *buffer, fmi_matches *few)
 {
-  size_t step = (sub->n + FMI_GRIC_FIT_MATCHES - 1) / FMI_GRIC_FIT_MATCHES;
-  size_t i, k = 0;
+  size_t i, k, count = sub->n < FMI_GRIC_FIT_MATCHES ? sub->n
+                                                      : FMI_GRIC_FIT_MATCHES;
+  fmi_rng rng;
+  fmi_rng_init(&rng, seed, FMI_GRIC_SUBSET_STREAM);
+  for (i = 0; i < sub->n; i++)
+    pool[i] = i;
   *few = *sub;
   few->u1 = buffer;
   few->u2 = buffer + 2 * FMI_GRIC_FIT_MATCHES;
-  for (i = 0; i < sub->n; i += step, k++) {
-    memcpy(&few->u1[2 * k], &sub->u1[2 * i], 2 * sizeof *buffer);
-    memcpy(&few->u2[2 * k], &sub->u2[2 * i], 2 * sizeof *buffer);
+  for (k = 0; k < count; k++) {
+    size_t j = k, t;
+    if (count < sub->n) {
+      j = k + (size_t)(fmi_rng_uniform(&rng) * (double)(sub->n - k));
+      j = j < sub->n ? j : sub->n - 1;
+    }
+    t = pool[k];
+    pool[k] = pool[j];
+    pool[j] = t;
+    memcpy(&few->u1[2 * k], &sub->u1[2 * pool[k]], 2 * sizeof *buffer);
+    memcpy(&few->u2[2 * k], &sub->u2[2 * pool[k]], 2 * sizeof *buffer);
   }
-  few->n = k;
+  few->n = count;
 }
 
-/* The best GRIC over sub of three homographies fitted to few: the
- * least-squares fit of all of them (a rotation, a single plane), their
- * dominant plane (a plane with a little parallax, whose off-plane matches
- * are charged GRIC's cap), and its least-squares refit to the matches
- * within band of it; HUGE_VAL when none is found. eH: n doubles, pool: n
- * indices. */
+/* The best GRIC over sub of the homographies: the least-squares fit of
+ * the subset few (a rotation, a single plane), its dominant plane (a plane
+ * with a little parallax, whose off-plane matches are charged GRIC's cap),
+ * and that plane's least-squares refits to the matches of sub within band
+ * of it; HUGE_VAL when none is found. eH: n doubles, pool: n indices. */
 static double best_homography_gric(const fmi_matches *sub,
                                    const fmi_matches *few, double sigma,
                                    uint64_t seed, double *eH, size_t *pool)
@@ -139,6 +157,7 @@ static double best_homography_gric(const fmi_matches *sub,
   const double band = 3 * sqrt(2.0) * sigma;
   double H[9], best = HUGE_VAL;
   size_t i, held, count = 0;
+  int round;
   for (i = 0; i < few->n; i++)
     pool[i] = i;
   if (fmi_fit_homography(few, pool, few->n, H))
@@ -147,11 +166,16 @@ static double best_homography_gric(const fmi_matches *sub,
                                pool, H, &held))
     return best;
   best = fmin(best, homography_gric(sub, H, sigma, eH));
-  for (i = 0; i < few->n; i++)
-    if (homography_sampson2(few, H, i) < 0.5 * band * band)
-      pool[count++] = i;
-  if (count >= 8 && fmi_fit_homography(few, pool, count, H))
+  /* Two rounds of "members over every match, least squares over them":
+   * the plane found on the subset, made as good as the matches allow. */
+  for (round = 0; round < 2; round++) {
+    for (i = 0, count = 0; i < sub->n; i++)
+      if (homography_sampson2(sub, H, i) < 0.5 * band * band)
+        pool[count++] = i;
+    if (count < 8 || !fmi_fit_homography(sub, pool, count, H))
+      break;
     best = fmin(best, homography_gric(sub, H, sigma, eH));
+  }
   return best;
 }
 
@@ -177,7 +201,7 @@ static void compare_models(const fmi_matches *sub, const double Fu[9],
   if (r->gric_sigma > FMI_IMPLAUSIBLE_NOISE * fmi_matches_scale(sub))
     return;
   r->gric_F = gric(n, eF, r->gric_sigma, 3, 7);
-  spread_subset(sub, work + 3 * n, &few);
+  random_subset(sub, seed, pool, work + 3 * n, &few);
   best = best_homography_gric(sub, &few, r->gric_sigma, seed, eH, pool);
   /* No homography through them: no comparison (F it is). */
   r->gric_H = best < HUGE_VAL ? best : NAN;

@@ -1,5 +1,6 @@
 /* Degeneracy diagnosis, Sect. 5.2: GRIC of F against a homography, on
  * planar, rotation-only and plane-plus-parallax scenes. */
+#include <math.h>
 #include <string.h>
 
 #include "test.h"
@@ -7,10 +8,11 @@
 #include "internal.h"
 
 #define N_MATCHES 120
+#define MAX_MATCHES 900
 
 typedef struct matches {
   size_t n;
-  double x1[2 * N_MATCHES], x2[2 * N_MATCHES];
+  double x1[2 * MAX_MATCHES], x2[2 * MAX_MATCHES];
 } matches;
 
 /* The pixel of scene point X (camera 1's frame) under P. */
@@ -194,6 +196,40 @@ static void reproducible(void)
   CHECK(a[0] == b[0] && a[1] == b[1]);
 }
 
+/* More matches than the homographies are fitted to (a subset): the
+ * verdict and the homography's score do not hang on the order of the
+ * matches (the plane's first, interleaved with the rest, or reversed). */
+static void order_independent(void)
+{
+  static matches m, o;
+  double gF[3], gH[3];
+  fm_status status;
+  char warning[FMI_MESSAGE_SIZE];
+  int verdict[3], k;
+  size_t i, on_plane = MAX_MATCHES * 4 / 5;
+  plane_and_parallax(MAX_MATCHES, on_plane, 0.5, 6, &m);
+  o.n = m.n;
+  for (k = 0; k < 3; k++) {
+    size_t plane = 0, rest = on_plane;
+    for (i = 0; i < m.n; i++) {
+      /* k = 0: as made (the plane's first); 1: one match off the plane
+       * after every four on it; 2: reversed. */
+      size_t j = i;
+      if (k == 2)
+        j = m.n - 1 - i;
+      else if (k == 1)
+        j = (i % 5 == 4 || plane == on_plane) ? rest++ : plane++;
+      memcpy(&o.x1[2 * i], &m.x1[2 * j], 2 * sizeof(double));
+      memcpy(&o.x2[2 * i], &m.x2[2 * j], 2 * sizeof(double));
+    }
+    verdict[k] = diagnose("8point", &o, &gF[k], &gH[k], &status, warning);
+  }
+  for (k = 1; k < 3; k++) {
+    CHECK(verdict[k] == verdict[0]);
+    CHECK_NEAR(gH[k], gH[0], 0.2 * fabs(gF[0] - gH[0]));
+  }
+}
+
 int main(void)
 {
   parallax_is_F();
@@ -201,5 +237,6 @@ int main(void)
   rotation_is_H();
   undecided();
   reproducible();
+  order_independent();
   return test_finish("test_gric");
 }

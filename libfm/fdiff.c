@@ -17,10 +17,13 @@
 
 #include "internal.h"
 
-/* Redraws allowed for one sample before the lines of F are declared to
- * miss image 2: a line that crosses it for one draw in 10^4 or fewer
- * describes views that hardly overlap. */
-#define FMI_FDIFF_MAX_DRAWS 10000
+/* The measure is undefined when the lines of one F cross image 2 for
+ * fewer than one point of image 1 in FMI_FDIFF_MIN_RATE: views that hardly
+ * overlap. That is judged over all the draws of the samples; a sample
+ * gives up after FMI_FDIFF_MAX_DRAWS draws, which at that rate happens
+ * with probability exp(-100). */
+#define FMI_FDIFF_MIN_RATE 10000
+#define FMI_FDIFF_MAX_DRAWS 1000000
 #define FMI_FDIFF_STREAM UINT64_C(0x4644000000000000)
 
 typedef struct fdiff_setup {
@@ -81,12 +84,14 @@ static int point_on_line(const double l[3], const double size[2], double u,
 }
 
 /* The two distances of one sample drawn under matrix a and measured under
- * matrix b = 1 - a, from the random stream rng; 0 when FMI_FDIFF_MAX_DRAWS
- * points of image 1 all had lines missing image 2. */
+ * matrix b = 1 - a, from the random stream rng, and the points of image 1
+ * drawn for it into *draws; 0 when FMI_FDIFF_MAX_DRAWS points of image 1
+ * all had lines missing image 2. */
 static int sample_direction(const fdiff_setup *s, int a, fmi_rng *rng,
-                            double d[2])
+                            double d[2], long long *draws)
 {
-  int draw, b = 1 - a;
+  long draw;
+  int b = 1 - a;
   for (draw = 0; draw < FMI_FDIFF_MAX_DRAWS; draw++) {
     double x1[3], x2[3], l2[3], lb2[3], lb1[3];
     x1[0] = fmi_rng_uniform(rng) * s->size1[0];
@@ -105,20 +110,23 @@ static int sample_direction(const fdiff_setup *s, int a, fmi_rng *rng,
       continue;
     d[0] = fabs(lb1[0] * x1[0] + lb1[1] * x1[1] + lb1[2]);
     d[1] = fabs(lb2[0] * x2[0] + lb2[1] * x2[1] + lb2[2]);
+    *draws += draw + 1;
     return 1;
   }
   return 0;
 }
 
 /* The four distances of sample k: a pure function of (seed, k) and of the
- * two matrices, whatever order the samples are drawn in. */
-static int fdiff_sample(const fdiff_setup *s, long long k, double d[4])
+ * two matrices, whatever order the samples are drawn in; the points of
+ * image 1 drawn under each matrix are added to draws. */
+static int fdiff_sample(const fdiff_setup *s, long long k, double d[4],
+                        long long draws[2])
 {
   int a;
   for (a = 0; a < 2; a++) {
     fmi_rng rng;
     fmi_rng_init(&rng, s->seed, FMI_FDIFF_STREAM + 2 * (uint64_t)k + a);
-    if (!sample_direction(s, a, &rng, d + 2 * a))
+    if (!sample_direction(s, a, &rng, d + 2 * a, &draws[a]))
       return 0;
   }
   return 1;
@@ -170,12 +178,13 @@ fm_status fmi_fdiff_sample(const double F1[9], const double F2[9],
                            long long seed, long long k, double d[4])
 {
   fdiff_setup s;
+  long long draws[2] = {0, 0};
   fm_status status = setup_init(&s, F1, F2, size1, size2, seed);
   if (status != FM_OK)
     return status;
   if (k < 0 || !d)
     return FM_EINVAL;
-  return fdiff_sample(&s, k, d) ? FM_OK : FM_EDEGENERATE;
+  return fdiff_sample(&s, k, d, draws) ? FM_OK : FM_EDEGENERATE;
 }
 
 fm_status fm_fdiff(const double F1[9], const double F2[9],
@@ -185,7 +194,7 @@ fm_status fm_fdiff(const double F1[9], const double F2[9],
 {
   fdiff_setup s;
   double sum = 0, sum2 = 0, top = 0, count, m;
-  long long k;
+  long long k, draws[2] = {0, 0};
   fm_status status;
   int j;
   if (samples < 1 || samples > FM_FDIFF_MAX_SAMPLES)
@@ -194,7 +203,10 @@ fm_status fm_fdiff(const double F1[9], const double F2[9],
     return status;
   for (k = 0; k < samples; k++) {
     double d[4];
-    if (!fdiff_sample(&s, k, d))
+    /* Past samples FMI_FDIFF_MIN_RATE draws, the rate can only be lower. */
+    if (!fdiff_sample(&s, k, d, draws) ||
+        (double)samples * FMI_FDIFF_MIN_RATE < (double)draws[0] ||
+        (double)samples * FMI_FDIFF_MIN_RATE < (double)draws[1])
       return FM_EDEGENERATE;
     for (j = 0; j < 4; j++) {
       sum += d[j];

@@ -133,6 +133,25 @@ static void seeds_agree(void)
   CHECK_NEAR(a, b, 5 * spread / sqrt(20000.0));
 }
 
+/* The lines of F cross image 2 for one point of image 1 in 2000 (rows
+ * y1 > 479.76 only): rare, but above the documented one in 10^4, so the
+ * measure is defined, for any number of samples. Below one in 10^4 (one
+ * in 1.6 10^5 here) it is not. */
+static void thin_overlap(void)
+{
+  double F1[9], F2[9], mean;
+  shifted_rows(-479.76, F1);
+  shifted_rows(-479.5, F2);
+  CHECK_STATUS(fm_fdiff(F1, F2, size640, size640, 1, 0, &mean, NULL, NULL),
+               FM_OK);
+  CHECK_STATUS(fm_fdiff(F1, F2, size640, size640, 2000, 0, &mean, NULL,
+                        NULL), FM_OK);
+  CHECK_NEAR(mean, 0.26, 1e-9);
+  shifted_rows(-479.997, F1);
+  CHECK_STATUS(fm_fdiff(F1, F2, size640, size640, 20, 0, &mean, NULL, NULL),
+               FM_EDEGENERATE);
+}
+
 static void bad_input(void)
 {
   double F[9], Z[9] = {0}, N[9], mean = -1;
@@ -173,6 +192,7 @@ int main(void)
   grows_with_perturbation();
   independent_of_draw_order();
   seeds_agree();
+  thin_overlap();
   bad_input();
   return test_finish("test_fdiff");
 }

@@ -26,10 +26,33 @@ double fmi_result_weight(const fm_result *r, size_t i)
   return r->inliers ? r->inliers[i] : 1;
 }
 
+/* The level of the matches of nonzero weight by eq. (29)'s rule on their
+ * Sampson distances, 1.4826 (1 + 5 / (n - 7)) times their median; NaN
+ * when no more than 7 carry weight, or out of memory. */
+static double robust_level(const fm_result *r)
+{
+  double *d = malloc((r->n ? r->n : 1) * sizeof *d), level = NAN;
+  size_t i, k = 0;
+  if (!d)
+    return NAN;
+  for (i = 0; i < r->n; i++)
+    if (fmi_result_weight(r, i) != 0)
+      d[k++] = fmi_sampson(r->F[0], &r->x1[2 * i], &r->x2[2 * i]);
+  if (k > 7)
+    level = 1.4826 * (1 + 5.0 / (double)(k - 7)) * fmi_select(d, k, k / 2);
+  free(d);
+  return level;
+}
+
 double fmi_uncertainty_sigma(const fm_result *r)
 {
   double sum = 0, count = 0;
   size_t i;
+  /* The weights of an M-estimator fall with the residual: the squares
+   * weighted by them would take the level too low (Tukey's: 0.9 sigma),
+   * and unweighted, the false matches it keeps would take it too high. */
+  if (r->weights && !r->cov1)
+    return robust_level(r);
   for (i = 0; i < r->n; i++) {
     double d, w = fmi_result_weight(r, i);
     if (w == 0)

@@ -342,6 +342,31 @@ static void test_robust_on_inliers(void)
   fm_estimator_free(e);
 }
 
+/* The noise level of method m-estimator: its final weights are below 1
+ * for every residual, so weighting the squared distances by them would
+ * take about 0.9 sigma (Tukey); sigma must come out as that of the
+ * unweighted nonlinear estimate on the same matches. */
+static void test_m_estimator_sigma(void)
+{
+  static scene s;
+  double sum = 0;
+  int seed, count = 0;
+  for (seed = 1; seed <= 5; seed++) {
+    fm_result *m, *nl;
+    CHECK(make_scene(&s, SCENE_GENERAL, 300, 0.5, 0, seed));
+    m = estimate_uncertainty("m-estimator", "analytic", 0, &s);
+    nl = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+    if (m && nl) {
+      sum += fm_result_uncertainty_sigma(m) / fm_result_uncertainty_sigma(nl);
+      count++;
+    }
+    fm_result_free(m);
+    fm_result_free(nl);
+  }
+  CHECK(count == 5);
+  CHECK_NEAR(sum / count, 1, 0.04);
+}
+
 /* What has no covariance says so: a linear method's analytic one, ransac
  * without a refinement, 8 matches statistical of which none may fail
  * silently, and results without uncertainty. */
@@ -424,6 +449,7 @@ static void test_bad_arguments(void)
 
 int main(void)
 {
+  test_m_estimator_sigma();
   test_analytic_matches_statistical();
   test_match_near_epipole();
   test_coverage();

@@ -390,7 +390,8 @@ FM_API fm_status fm_result_epipolar_band(const fm_result *self, int image,
  * by F? Both models are scored by Torr's GRIC (1997), sum_i min(e_i^2 /
  * sigma^2, 2 (4 - d)) + ln(4) d n + ln(4 n) k, with e_i the Sampson
  * distance in (x1, y1, x2, y2) of match i to F (d = 3, k = 7) or to H
- * (d = 2, k = 8; H the least-squares homography of the same matches), and
+ * (d = 2, k = 8; H the better of the least-squares homography of the same
+ * matches and of their dominant plane, sampled with option seed), and
  * sigma the robust standard deviation of the Sampson distances under F
  * (1.4826 (1 + 5 / (n - 7)) times their median). The lower score wins.
  * get_gric writes both scores and sigma (pixels); any output may be NULL;

@@ -219,6 +219,10 @@ fm_status fm_result_epipole_ellipse(const fm_result *self, int image,
   e = image == 1 ? self->e1 : self->e2;
   c = u->cov_e[image - 1];
   k2 = chi2_2dof(p);
+  /* The status is that of 95 %: a region of higher p may still reach the
+   * line at infinity (fmi_epipole_status), and is then unbounded. */
+  if (fabs(e[2]) <= sqrt(k2 * u->cov_e_h[image - 1][8]))
+    return FM_EDEGENERATE;
   /* Eigenvalues of the symmetric [c0 c1; c1 c3]. */
   mid = 0.5 * (c[0] + c[3]);
   half = hypot(0.5 * (c[0] - c[3]), c[1]);

@@ -367,8 +367,9 @@ FM_API fm_status fm_result_get_epipole_covariance_homogeneous(
  * degrees of freedom, k^2 = -2 ln(1 - p)) of an epipole: its centre
  * (pixels), its semi-axes (major first) and the angle of the major axis
  * from the x axis (radians, in (-pi/2, pi/2]). FM_EDEGENERATE when the
- * epipole is not finite (the ellipse would be unbounded), FM_EINVAL
- * otherwise as above. */
+ * epipole is not finite, or when its region of probability p reaches the
+ * line at infinity (the ellipse would be unbounded), FM_EINVAL otherwise
+ * as above. */
 FM_API fm_status fm_result_epipole_ellipse(const fm_result *self, int image,
                                            double p, double center[2],
                                            double axes[2], double *angle);

@@ -247,6 +247,39 @@ static void test_epipole_at_infinity(void)
   fm_result_free(r);
 }
 
+/* An ellipse of probability p is bounded only while the confidence
+ * region of that p stays off the line at infinity: an epipole finite at
+ * 95 % (far out in image 2 of the general scene) has none at higher p. */
+static void test_ellipse_reaches_infinity(void)
+{
+  static scene s;
+  const double p[3] = {0.95, 0.999, 1 - 1e-9};
+  int seed, image, k, unbounded = 0;
+  for (seed = 1; seed <= 4; seed++) {
+    fm_result *r;
+    CHECK(make_scene(&s, SCENE_GENERAL, 100, 0.5, 0, seed));
+    r = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+    CHECK(r != NULL);
+    for (image = 1; r && image <= 2; image++) {
+      double e1[3], e2[3], h[9], centre[2], axes[2], angle;
+      const double *e = image == 1 ? e1 : e2;
+      if (fm_result_epipole_status(r, image) != FM_EPIPOLE_FINITE)
+        continue;
+      fm_result_get_epipoles(r, e1, e2);
+      fm_result_get_epipole_covariance_homogeneous(r, image, h);
+      for (k = 0; k < 3; k++) {
+        int reaches = fabs(e[2]) <= sqrt(-2 * log1p(-p[k]) * h[8]);
+        unbounded += reaches;
+        CHECK_STATUS(fm_result_epipole_ellipse(r, image, p[k], centre, axes,
+                                               &angle),
+                     reaches ? FM_EDEGENERATE : FM_OK);
+      }
+    }
+    fm_result_free(r);
+  }
+  CHECK(unbounded > 0);
+}
+
 /* The statistical method: one seed, the same bits on 1 and 3 threads;
  * another seed, other bits. */
 static void test_threads_independence(void)
@@ -454,6 +487,7 @@ int main(void)
   test_match_near_epipole();
   test_coverage();
   test_epipole_at_infinity();
+  test_ellipse_reaches_infinity();
   test_threads_independence();
   test_progress();
   test_robust_on_inliers();

@@ -44,9 +44,19 @@ static double robust_level(const fm_result *r)
   return level;
 }
 
+/* The degrees of freedom of the estimate: 7, or 4 for the affine F of
+ * Sect. 5.3. */
+static int estimate_dof(const fm_result *r)
+{
+  return r->method == FMI_METHOD_AFFINE ||
+                 r->method == FMI_METHOD_RANSAC_AFFINE
+             ? 4
+             : 7;
+}
+
 double fmi_uncertainty_sigma(const fm_result *r)
 {
-  double sum = 0, count = 0;
+  double sum = 0, count = 0, dof = estimate_dof(r);
   size_t i;
   /* The weights of an M-estimator fall with the residual: the squares
    * weighted by them would take the level too low (Tukey's: 0.9 sigma),
@@ -61,9 +71,9 @@ double fmi_uncertainty_sigma(const fm_result *r)
     sum += w * d * d;
     count += w;
   }
-  if (!(count > 7))
+  if (!(count > dof))
     return NAN;
-  return r->cov1 ? 1 : sqrt(sum / (count - 7));
+  return r->cov1 ? 1 : sqrt(sum / (count - dof));
 }
 
 /* The criterion (FMI_CRIT_*) whose minimiser r->F[0] is, or -1 when the
@@ -463,9 +473,9 @@ static fm_status estimate_sigma(fm_estimator *self, const fm_result *r,
 {
   u->sigma = fmi_uncertainty_sigma(r);
   if (u->sigma != u->sigma) {
-    fmi_message_set(self->message, "the uncertainty of F needs more than 7 "
-                    "matches (inliers) with weight: F has 7 degrees of "
-                    "freedom");
+    fmi_message_set(self->message, "the uncertainty of F needs more than %d "
+                    "matches (inliers) with weight: F has %d degrees of "
+                    "freedom", estimate_dof(r), estimate_dof(r));
     return FM_ETOOFEW;
   }
   return FM_OK;

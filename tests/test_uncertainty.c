@@ -400,6 +400,39 @@ static void test_m_estimator_sigma(void)
   CHECK_NEAR(sum / count, 1, 0.04);
 }
 
+/* The affine F of Sect. 5.3 has 4 degrees of freedom, not 7: its sigma
+ * takes n - 4 (with n - 7, sigma^2 came out twice the true one from 10
+ * matches), and it needs more than 4 matches, not 7. */
+static void test_affine_sigma(void)
+{
+  static double x1[2 * 10], x2[2 * 10];
+  double sum = 0;
+  int seed, count = 0;
+  for (seed = 1; seed <= 40; seed++) {
+    fm_synth *g = fm_synth_new();
+    fm_estimator *e = uncertainty_estimator("affine", "statistical", 10, 1);
+    fm_result *r = NULL;
+    fm_synth_set_string(g, "projection", "orthographic");
+    fm_synth_set_int(g, "n", 10);
+    fm_synth_set_double(g, "sigma", 0.5);
+    fm_synth_set_int(g, "seed", seed);
+    if (fm_synth_generate(g, x1, x2, NULL, NULL, NULL) == FM_OK &&
+        fm_estimate(e, 10, x1, x2, &r) == FM_OK) {
+      sum += fm_result_uncertainty_sigma(r) * fm_result_uncertainty_sigma(r);
+      count++;
+    }
+    fm_result_free(r);
+    if (seed == 1) {
+      CHECK_STATUS(fm_estimate(e, 6, x1, x2, &r), FM_OK);
+      fm_result_free(r);
+    }
+    fm_estimator_free(e);
+    fm_synth_free(g);
+  }
+  CHECK(count == 40);
+  CHECK_NEAR(sum / count, 0.25, 0.04);
+}
+
 /* What has no covariance says so: a linear method's analytic one, ransac
  * without a refinement, 8 matches statistical of which none may fail
  * silently, and results without uncertainty. */
@@ -482,6 +515,7 @@ static void test_bad_arguments(void)
 
 int main(void)
 {
+  test_affine_sigma();
   test_m_estimator_sigma();
   test_analytic_matches_statistical();
   test_match_near_epipole();

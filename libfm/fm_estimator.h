@@ -306,9 +306,11 @@ FM_API const char *fm_result_warning(const fm_result *self);
  *   inliers. Streams keyed by (seed, run): the same bits for every
  *   "threads". Runs that fail are counted and left out.
  * sigma is estimated from the Sampson distances of the matches with
- * weight, sigma^2 = sum w_i d_i^2 / (sum w_i - 7); with covariances
- * (fm_estimate_weighted) those are taken as they are (sigma = 1).
- * Both need more than 7 matches with weight (FM_ETOOFEW). */
+ * weight, sigma^2 = sum w_i d_i^2 / (sum w_i - p), p = 7 (4 for the
+ * affine methods; for method m-estimator, whose weights fall with the
+ * residual, 1.4826 (1 + 5 / (n - 7)) times their median); with
+ * covariances (fm_estimate_weighted) those are taken as they are
+ * (sigma = 1). Both need more than p matches with weight (FM_ETOOFEW). */
 typedef enum fm_epipole_status {
   FM_EPIPOLE_NONE = -1,         /* no uncertainty was computed */
   FM_EPIPOLE_FINITE = 0,        /* its confidence ellipse is bounded */
@@ -367,8 +369,9 @@ FM_API fm_status fm_result_get_epipole_covariance_homogeneous(
  * degrees of freedom, k^2 = -2 ln(1 - p)) of an epipole: its centre
  * (pixels), its semi-axes (major first) and the angle of the major axis
  * from the x axis (radians, in (-pi/2, pi/2]). FM_EDEGENERATE when the
- * epipole is not finite (the ellipse would be unbounded), FM_EINVAL
- * otherwise as above. */
+ * epipole is not finite, or when its region of probability p reaches the
+ * line at infinity (the ellipse would be unbounded), FM_EINVAL otherwise
+ * as above. */
 FM_API fm_status fm_result_epipole_ellipse(const fm_result *self, int image,
                                            double p, double center[2],
                                            double axes[2], double *angle);
@@ -390,7 +393,8 @@ FM_API fm_status fm_result_epipolar_band(const fm_result *self, int image,
  * by F? Both models are scored by Torr's GRIC (1997), sum_i min(e_i^2 /
  * sigma^2, 2 (4 - d)) + ln(4) d n + ln(4 n) k, with e_i the Sampson
  * distance in (x1, y1, x2, y2) of match i to F (d = 3, k = 7) or to H
- * (d = 2, k = 8; H the least-squares homography of the same matches), and
+ * (d = 2, k = 8; H the better of the least-squares homography of the same
+ * matches and of their dominant plane, sampled with option seed), and
  * sigma the robust standard deviation of the Sampson distances under F
  * (1.4826 (1 + 5 / (n - 7)) times their median). The lower score wins.
  * get_gric writes both scores and sigma (pixels); any output may be NULL;

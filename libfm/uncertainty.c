@@ -26,10 +26,43 @@ double fmi_result_weight(const fm_result *r, size_t i)
   return r->inliers ? r->inliers[i] : 1;
 }
 
+/* The level of the matches of nonzero weight by eq. (29)'s rule on their
+ * Sampson distances, 1.4826 (1 + 5 / (n - 7)) times their median; NaN
+ * when no more than 7 carry weight, or out of memory. */
+static double robust_level(const fm_result *r)
+{
+  double *d = malloc((r->n ? r->n : 1) * sizeof *d), level = NAN;
+  size_t i, k = 0;
+  if (!d)
+    return NAN;
+  for (i = 0; i < r->n; i++)
+    if (fmi_result_weight(r, i) != 0)
+      d[k++] = fmi_sampson(r->F[0], &r->x1[2 * i], &r->x2[2 * i]);
+  if (k > 7)
+    level = 1.4826 * (1 + 5.0 / (double)(k - 7)) * fmi_select(d, k, k / 2);
+  free(d);
+  return level;
+}
+
+/* The degrees of freedom of the estimate: 7, or 4 for the affine F of
+ * Sect. 5.3. */
+static int estimate_dof(const fm_result *r)
+{
+  return r->method == FMI_METHOD_AFFINE ||
+                 r->method == FMI_METHOD_RANSAC_AFFINE
+             ? 4
+             : 7;
+}
+
 double fmi_uncertainty_sigma(const fm_result *r)
 {
-  double sum = 0, count = 0;
+  double sum = 0, count = 0, dof = estimate_dof(r);
   size_t i;
+  /* The weights of an M-estimator fall with the residual: the squares
+   * weighted by them would take the level too low (Tukey's: 0.9 sigma),
+   * and unweighted, the false matches it keeps would take it too high. */
+  if (r->weights && !r->cov1)
+    return robust_level(r);
   for (i = 0; i < r->n; i++) {
     double d, w = fmi_result_weight(r, i);
     if (w == 0)
@@ -38,9 +71,9 @@ double fmi_uncertainty_sigma(const fm_result *r)
     sum += w * d * d;
     count += w;
   }
-  if (!(count > 7))
+  if (!(count > dof))
     return NAN;
-  return r->cov1 ? 1 : sqrt(sum / (count - 7));
+  return r->cov1 ? 1 : sqrt(sum / (count - dof));
 }
 
 /* The criterion (FMI_CRIT_*) whose minimiser r->F[0] is, or -1 when the
@@ -420,9 +453,9 @@ static fm_status estimate_sigma(fm_estimator *self, const fm_result *r,
 {
   u->sigma = fmi_uncertainty_sigma(r);
   if (u->sigma != u->sigma) {
-    fmi_message_set(self->message, "the uncertainty of F needs more than 7 "
-                    "matches (inliers) with weight: F has 7 degrees of "
-                    "freedom");
+    fmi_message_set(self->message, "the uncertainty of F needs more than %d "
+                    "matches (inliers) with weight: F has %d degrees of "
+                    "freedom", estimate_dof(r), estimate_dof(r));
     return FM_ETOOFEW;
   }
   return FM_OK;

@@ -247,6 +247,39 @@ static void test_epipole_at_infinity(void)
   fm_result_free(r);
 }
 
+/* An ellipse of probability p is bounded only while the confidence
+ * region of that p stays off the line at infinity: an epipole finite at
+ * 95 % (far out in image 2 of the general scene) has none at higher p. */
+static void test_ellipse_reaches_infinity(void)
+{
+  static scene s;
+  const double p[3] = {0.95, 0.999, 1 - 1e-9};
+  int seed, image, k, unbounded = 0;
+  for (seed = 1; seed <= 4; seed++) {
+    fm_result *r;
+    CHECK(make_scene(&s, SCENE_GENERAL, 100, 0.5, 0, seed));
+    r = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+    CHECK(r != NULL);
+    for (image = 1; r && image <= 2; image++) {
+      double e1[3], e2[3], h[9], centre[2], axes[2], angle;
+      const double *e = image == 1 ? e1 : e2;
+      if (fm_result_epipole_status(r, image) != FM_EPIPOLE_FINITE)
+        continue;
+      fm_result_get_epipoles(r, e1, e2);
+      fm_result_get_epipole_covariance_homogeneous(r, image, h);
+      for (k = 0; k < 3; k++) {
+        int reaches = fabs(e[2]) <= sqrt(-2 * log1p(-p[k]) * h[8]);
+        unbounded += reaches;
+        CHECK_STATUS(fm_result_epipole_ellipse(r, image, p[k], centre, axes,
+                                               &angle),
+                     reaches ? FM_EDEGENERATE : FM_OK);
+      }
+    }
+    fm_result_free(r);
+  }
+  CHECK(unbounded > 0);
+}
+
 /* The statistical method: one seed, the same bits on 1 and 3 threads;
  * another seed, other bits. */
 static void test_threads_independence(void)
@@ -342,6 +375,64 @@ static void test_robust_on_inliers(void)
   fm_estimator_free(e);
 }
 
+/* The noise level of method m-estimator: its final weights are below 1
+ * for every residual, so weighting the squared distances by them would
+ * take about 0.9 sigma (Tukey); sigma must come out as that of the
+ * unweighted nonlinear estimate on the same matches. */
+static void test_m_estimator_sigma(void)
+{
+  static scene s;
+  double sum = 0;
+  int seed, count = 0;
+  for (seed = 1; seed <= 5; seed++) {
+    fm_result *m, *nl;
+    CHECK(make_scene(&s, SCENE_GENERAL, 300, 0.5, 0, seed));
+    m = estimate_uncertainty("m-estimator", "analytic", 0, &s);
+    nl = estimate_uncertainty("nonlinear", "analytic", 0, &s);
+    if (m && nl) {
+      sum += fm_result_uncertainty_sigma(m) / fm_result_uncertainty_sigma(nl);
+      count++;
+    }
+    fm_result_free(m);
+    fm_result_free(nl);
+  }
+  CHECK(count == 5);
+  CHECK_NEAR(sum / count, 1, 0.04);
+}
+
+/* The affine F of Sect. 5.3 has 4 degrees of freedom, not 7: its sigma
+ * takes n - 4 (with n - 7, sigma^2 came out twice the true one from 10
+ * matches), and it needs more than 4 matches, not 7. */
+static void test_affine_sigma(void)
+{
+  static double x1[2 * 10], x2[2 * 10];
+  double sum = 0;
+  int seed, count = 0;
+  for (seed = 1; seed <= 40; seed++) {
+    fm_synth *g = fm_synth_new();
+    fm_estimator *e = uncertainty_estimator("affine", "statistical", 10, 1);
+    fm_result *r = NULL;
+    fm_synth_set_string(g, "projection", "orthographic");
+    fm_synth_set_int(g, "n", 10);
+    fm_synth_set_double(g, "sigma", 0.5);
+    fm_synth_set_int(g, "seed", seed);
+    if (fm_synth_generate(g, x1, x2, NULL, NULL, NULL) == FM_OK &&
+        fm_estimate(e, 10, x1, x2, &r) == FM_OK) {
+      sum += fm_result_uncertainty_sigma(r) * fm_result_uncertainty_sigma(r);
+      count++;
+    }
+    fm_result_free(r);
+    if (seed == 1) {
+      CHECK_STATUS(fm_estimate(e, 6, x1, x2, &r), FM_OK);
+      fm_result_free(r);
+    }
+    fm_estimator_free(e);
+    fm_synth_free(g);
+  }
+  CHECK(count == 40);
+  CHECK_NEAR(sum / count, 0.25, 0.04);
+}
+
 /* What has no covariance says so: a linear method's analytic one, ransac
  * without a refinement, 8 matches statistical of which none may fail
  * silently, and results without uncertainty. */
@@ -424,10 +515,13 @@ static void test_bad_arguments(void)
 
 int main(void)
 {
+  test_affine_sigma();
+  test_m_estimator_sigma();
   test_analytic_matches_statistical();
   test_match_near_epipole();
   test_coverage();
   test_epipole_at_infinity();
+  test_ellipse_reaches_infinity();
   test_threads_independence();
   test_progress();
   test_robust_on_inliers();

@@ -292,11 +292,12 @@ FM_API const char *fm_result_warning(const fm_result *self);
  *   derivatives, not their Gauss-Newton forms, which give the review's
  *   (2 C / (n - 7)) H^-1 and miss the sensitivity of matches near an
  *   epipole.
- *   The criterion is that of method "nonlinear" ("epipolar" for
- *   "iterative-linear", whose fixed point is near its minimiser), of
- *   option "refine" over the inliers of "lmeds" and "ransac", and of
- *   option "distance" with the final weights of "m-estimator". Not for
- *   the linear methods, which minimise no criterion (FM_EINVAL).
+ *   The criterion is that of method "nonlinear" and of option "refine"
+ *   over the inliers of "lmeds" and "ransac". Not for the linear methods,
+ *   which minimise no criterion, nor for the reweighted 8-point solves
+ *   ("m-estimator", criterion "iterative-linear"), whose F is near a
+ *   minimiser, not on it, so that the propagation would describe another
+ *   estimator (FM_EINVAL; "statistical" serves them).
  * - statistical (3.8.1): "uncertainty-runs" re-estimations on the matches
  *   perturbed by Gaussian noise of level sigma (or of their given
  *   covariances), each F brought to unit norm and to the sign of the

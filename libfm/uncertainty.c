@@ -82,19 +82,16 @@ static int minimised_criterion(const fm_estimator *self, const fm_result *r)
 {
   int criterion = (int)self->options[FMI_EST_CRITERION].integer;
   int refine = (int)self->options[FMI_EST_REFINE].integer;
+  /* The reweighted 8-point solves (criterion iterative-linear, method
+   * m-estimator) stop near a minimiser, not on it: the propagation through
+   * a minimum would describe another estimator (variances off by half on
+   * forward motion), so they take the statistical covariance only. */
   switch (r->method) {
   case FMI_METHOD_NONLINEAR:
-    /* The reweighted 8-point settles near the epipolar minimiser. */
-    return criterion == FMI_CRIT_ITERATIVE_LINEAR ? FMI_CRIT_EPIPOLAR
-                                                  : criterion;
+    return criterion == FMI_CRIT_ITERATIVE_LINEAR ? -1 : criterion;
   case FMI_METHOD_LMEDS:
   case FMI_METHOD_RANSAC:
     return refine == FMI_REFINE_NONE ? -1 : refine - 1;
-  case FMI_METHOD_M_ESTIMATOR:
-    /* (d1^2 + d2^2) / 2 has the epipolar criterion's minimiser. */
-    return self->options[FMI_EST_DISTANCE].integer == FMI_DIST_SAMPSON
-               ? FMI_CRIT_SAMPSON
-               : FMI_CRIT_EPIPOLAR;
   default:
     return -1;
   }
@@ -430,8 +427,9 @@ static fm_status analytic(fm_estimator *self, fm_result *r,
   fm_status status;
   if (criterion < 0) {
     fmi_message_set(self->message, "uncertainty 'analytic' needs a method "
-                    "that minimises a criterion (nonlinear, m-estimator, or "
-                    "lmeds and ransac with a refine criterion), not '%s'",
+                    "that minimises a criterion (nonlinear but with "
+                    "criterion iterative-linear, or lmeds and ransac with a "
+                    "refine criterion), not '%s' (use 'statistical')",
                     r->method_name);
     return FM_EINVAL;
   }

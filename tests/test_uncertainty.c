@@ -387,7 +387,7 @@ static void test_m_estimator_sigma(void)
   for (seed = 1; seed <= 5; seed++) {
     fm_result *m, *nl;
     CHECK(make_scene(&s, SCENE_GENERAL, 300, 0.5, 0, seed));
-    m = estimate_uncertainty("m-estimator", "analytic", 0, &s);
+    m = estimate_uncertainty("m-estimator", "statistical", 10, &s);
     nl = estimate_uncertainty("nonlinear", "analytic", 0, &s);
     if (m && nl) {
       sum += fm_result_uncertainty_sigma(m) / fm_result_uncertainty_sigma(nl);
@@ -445,6 +445,14 @@ static void test_refusals(void)
   CHECK(make_scene(&s, SCENE_GENERAL, 30, 1, 0, 2));
   CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
   CHECK(strstr(fm_estimator_message(e), "analytic") != NULL);
+  /* The reweighted 8-point solves stop near a minimiser, not on it. */
+  fm_estimator_set_string(e, "method", "m-estimator");
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
+  CHECK(strstr(fm_estimator_message(e), "statistical") != NULL);
+  fm_estimator_set_string(e, "method", "nonlinear");
+  fm_estimator_set_string(e, "criterion", "iterative-linear");
+  CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);
+  fm_estimator_set_string(e, "criterion", "sampson");
   fm_estimator_set_string(e, "method", "ransac");
   fm_estimator_set_string(e, "refine", "none");
   CHECK_STATUS(fm_estimate(e, s.n, s.x1, s.x2, &r), FM_EINVAL);

@@ -184,7 +184,7 @@ fm_status fm_fdiff(const double F1[9], const double F2[9],
                    double *spread, double *max)
 {
   fdiff_setup s;
-  double sum = 0, sum2 = 0, top = 0, count, m;
+  double m = 0, m2 = 0, top = 0, count, unit;
   long long k;
   fm_status status;
   int j;
@@ -192,24 +192,29 @@ fm_status fm_fdiff(const double F1[9], const double F2[9],
     return FM_EINVAL;
   if ((status = setup_init(&s, F1, F2, size1, size2, seed)) != FM_OK)
     return status;
+  /* The distances are summed in units of the largest image side, so that
+   * neither their sum nor their squares overflow for any finite size, and
+   * their spread by Welford's update, free of the cancellation of
+   * sum d^2 / N - mean^2. */
+  unit = fmax(fmax(size1[0], size1[1]), fmax(size2[0], size2[1]));
   for (k = 0; k < samples; k++) {
     double d[4];
     if (!fdiff_sample(&s, k, d))
       return FM_EDEGENERATE;
     for (j = 0; j < 4; j++) {
-      sum += d[j];
-      sum2 += d[j] * d[j];
+      double x = d[j] / unit, delta = x - m;
+      m += delta / (double)(4 * k + j + 1);
+      m2 += delta * (x - m);
       top = d[j] > top ? d[j] : top;
     }
   }
   count = 4.0 * (double)samples;
-  m = sum / count;
   if (mean)
-    *mean = m;
+    *mean = m * unit;
   /* The standard deviation of the 4 N distances (their sample spread, not
    * the standard error of the mean). */
   if (spread)
-    *spread = sqrt(fmax(0, sum2 / count - m * m) * count / (count - 1));
+    *spread = sqrt(fmax(0, m2) / (count - 1)) * unit;
   if (max)
     *max = top;
   return FM_OK;

@@ -133,6 +133,33 @@ static void seeds_agree(void)
   CHECK_NEAR(a, b, 5 * spread / sqrt(20000.0));
 }
 
+/* The measure is in pixels: scaling both images and the matrices' pixel
+ * coordinates by s scales the mean, the spread and the largest distance by
+ * s, also where the squares of the distances would overflow. */
+static void scales_with_the_images(void)
+{
+  /* Affine matrices, so that no entry of the scaled ones underflows. */
+  const double F1[9] = {0, 0, 0.001, 0, 0, 1, -0.002, -1, 3};
+  const double F2[9] = {0, 0, -0.003, 0, 0, 1, 0.001, -0.98, -4};
+  double G1[9], G2[9], a[3], b[3];
+  const double s = 1e200, big[2] = {640 * s, 480 * s};
+  int i;
+  /* Pixels x = s x': G = S^-1 F S^-1 with S = diag(s, s, 1). */
+  for (i = 0; i < 9; i++) {
+    double f = (i / 3 < 2 ? 1 / s : 1) * (i % 3 < 2 ? 1 / s : 1);
+    G1[i] = F1[i] * f;
+    G2[i] = F2[i] * f;
+  }
+  CHECK_STATUS(fm_fdiff(F1, F2, size640, size640, 2000, 4, &a[0], &a[1],
+                        &a[2]), FM_OK);
+  CHECK_STATUS(fm_fdiff(G1, G2, big, big, 2000, 4, &b[0], &b[1], &b[2]),
+               FM_OK);
+  for (i = 0; i < 3; i++) {
+    CHECK(a[i] > 0 && isfinite(b[i]));
+    CHECK_NEAR(b[i] / s, a[i], 1e-6 * a[i]);
+  }
+}
+
 static void bad_input(void)
 {
   double F[9], Z[9] = {0}, N[9], mean = -1;
@@ -173,6 +200,7 @@ int main(void)
   grows_with_perturbation();
   independent_of_draw_order();
   seeds_agree();
+  scales_with_the_images();
   bad_input();
   return test_finish("test_fdiff");
 }

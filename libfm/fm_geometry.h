@@ -44,7 +44,8 @@ FM_API double fm_point_line_distance(const double l[3], const double p[2]);
 /* Per-match distances (see fm_distance) of n matches under F into d[n].
  * The symmetric and Sampson distances are in pixels; the algebraic residual
  * uses F scaled to unit Frobenius norm. A match lying at an epipole (where
- * its epipolar line is undefined) gets 0. */
+ * its epipolar line is undefined) gets 0. FM_ENONFINITE (nothing written)
+ * when a coordinate is NaN or infinite. */
 FM_API fm_status fm_distances(const double F[9], fm_distance distance,
                               size_t n, const double *x1, const double *x2,
                               double *d);

@@ -160,14 +160,12 @@ double fmi_symmetric(const double F[9], const double x1[2], const double x2[2])
 {
   double g[2], h[2], r = match_lines(F, x1, x2, g, h);
   double ng2 = g[0] * g[0] + g[1] * g[1], nh2 = h[0] * h[0] + h[1] * h[1];
-  /* d1^2 = r^2 / |h|^2 (x1 to F^T x2), d2^2 = r^2 / |g|^2 (x2 to F x1),
-   * eq. (14); the RMS of the two. */
-  double sum = 0;
-  if (nh2 > 0)
-    sum += r * r / nh2;
-  if (ng2 > 0)
-    sum += r * r / ng2;
-  return sqrt(0.5 * sum);
+  /* d1 = |r| / |h| (x1 to F^T x2), d2 = |r| / |g| (x2 to F x1), eq. (14);
+   * the RMS of the two, without squaring r (whose square overflows long
+   * before the distances do). */
+  double d1 = nh2 > 0 ? fabs(r) / sqrt(nh2) : 0;
+  double d2 = ng2 > 0 ? fabs(r) / sqrt(ng2) : 0;
+  return hypot(d1, d2) * sqrt(0.5);
 }
 
 double fmi_max_epipolar(const double F[9], const double x1[2],
@@ -224,6 +222,9 @@ fm_status fm_distances(const double F[9], fm_distance distance, size_t n,
   fm_status status;
   if (!F || (n > 0 && (!x1 || !x2 || !d)) || !*fm_distance_name(distance))
     return FM_EINVAL;
+  /* A NaN coordinate would get distance 0 (Sampson) or NaN: no number. */
+  if (n > 0 && (!fmi_all_finite(2 * n, x1) || !fmi_all_finite(2 * n, x2)))
+    return FM_ENONFINITE;
   status = fm_normalize_F(F, Fn);
   if (status != FM_OK)
     return status;

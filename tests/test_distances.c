@@ -72,6 +72,37 @@ static void at_an_epipole(void)
   CHECK(d >= 0 && isfinite(d));
 }
 
+/* A NaN or infinite coordinate has no distance (the Sampson distance
+ * would be 0: a perfect match); far points keep finite distances, which
+ * grow with them. */
+static void non_finite_and_far_points(void)
+{
+  const double F[9] = {0, -1, 2, 1, 0, -3, -2, 3, 0};
+  const double x1[4] = {3, 2, NAN, 1}, x2[4] = {10, 7, 4, 4};
+  const double inf1[2] = {INFINITY, 1};
+  const double far1[2] = {3e100, -1e100}, far2[2] = {-2e100, 5e100};
+  double d[2] = {-1, -1}, near, scaled;
+  int k;
+  for (k = 0; k < FM_DISTANCE_COUNT; k++) {
+    CHECK_STATUS(fm_distances(F, (fm_distance)k, 2, x1, x2, d),
+                 FM_ENONFINITE);
+    CHECK_STATUS(fm_distances(F, (fm_distance)k, 1, inf1, x2, d),
+                 FM_ENONFINITE);
+    CHECK_STATUS(fm_distances(F, (fm_distance)k, 1, x2, inf1, d),
+                 FM_ENONFINITE);
+  }
+  CHECK(d[0] == -1 && d[1] == -1);
+  for (k = 1; k < FM_DISTANCE_COUNT; k++) {
+    const double n1[2] = {3, -1}, n2[2] = {-2, 5};
+    CHECK_STATUS(fm_distances(F, (fm_distance)k, 1, n1, n2, &near), FM_OK);
+    CHECK_STATUS(fm_distances(F, (fm_distance)k, 1, far1, far2, &scaled),
+                 FM_OK);
+    /* Far from the origin the quadratic terms of F dominate: the
+     * distances are about 1e100 times those of (3, -1) <-> (-2, 5). */
+    CHECK(isfinite(scaled) && scaled > 1e99 * near * 0.5);
+  }
+}
+
 /* The results carry the new distance too; an unknown kind is refused
  * whatever the number of matches. */
 static void results_and_bad_kinds(void)
@@ -109,6 +140,7 @@ int main(void)
   names();
   relations();
   at_an_epipole();
+  non_finite_and_far_points();
   results_and_bad_kinds();
   return test_finish("test_distances");
 }

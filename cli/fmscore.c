@@ -110,16 +110,20 @@ static stats statistics(size_t n, const double *d, double *sorted)
 {
   stats s = {0, 0, 0, 0};
   size_t i;
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < n; i++)
     sorted[i] = fabs(d[i]);
-    s.mean += sorted[i];
-    s.rms += sorted[i] * sorted[i];
-  }
   qsort(sorted, n, sizeof *sorted, compare_doubles);
-  s.mean /= (double)n;
-  s.rms = sqrt(s.rms / (double)n);
-  s.median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   s.max = sorted[n - 1];
+  /* In units of the largest, so that neither sum overflows. */
+  for (i = 0; i < n && s.max > 0; i++) {
+    s.mean += sorted[i] / s.max;
+    s.rms += (sorted[i] / s.max) * (sorted[i] / s.max);
+  }
+  s.mean = s.mean / (double)n * s.max;
+  s.rms = sqrt(s.rms / (double)n) * s.max;
+  s.median = n % 2 ? sorted[n / 2]
+                   : sorted[n / 2 - 1] + 0.5 * (sorted[n / 2] -
+                                                sorted[n / 2 - 1]);
   return s;
 }
 
@@ -208,11 +212,26 @@ static int score(const run_options *opts, const double F[9],
     cli_error(prog, "out of memory");
     code = CLI_EXIT_FAILURE;
   } else {
-    for (k = 0; k < FM_DISTANCE_COUNT; k++) {
-      fm_distances(Fn, (fm_distance)k, m->n, m->x1, m->x2, d[k]);
-      st[k] = statistics(m->n, d[k], sorted);
+    for (k = 0; k < FM_DISTANCE_COUNT && code == CLI_EXIT_OK; k++) {
+      size_t i = 0;
+      if (fm_distances(Fn, (fm_distance)k, m->n, m->x1, m->x2, d[k]) ==
+          FM_OK)
+        for (i = 0; i < m->n && isfinite(d[k][i]); i++)
+          ;
+      if (i < m->n) {
+        /* The statistics would skip or misplace a NaN. */
+        cli_error(prog, "%s: match %zu: its %s distance overflows: the "
+                  "coordinates are too large", opts->path &&
+                  strcmp(opts->path, "-") != 0 ? opts->path : "<stdin>",
+                  i + 1, fm_distance_name((fm_distance)k));
+        code = CLI_EXIT_INPUT;
+      } else {
+        st[k] = statistics(m->n, d[k], sorted);
+      }
     }
-    if (opts->json)
+    if (code != CLI_EXIT_OK)
+      ;
+    else if (opts->json)
       print_json(stdout, Fn, m->n, d, st);
     else
       print_text(stdout, opts, m->n, d, st);

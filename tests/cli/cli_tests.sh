@@ -606,7 +606,13 @@ fmscore)
   run "$fmscore" b.txt inf.txt; expect_code 3; expect_err "fmscore: error: inf.txt:1: "
   printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
   run "$fmscore" zero.txt m.txt; expect_code 1; expect_err "F is zero"; expect_no_stdout
-  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open"
+  # Far matches: statistics without overflow, and no NaN taken for a number.
+  printf '1e100 1e100 -1e100 1e100\n1 2 3 4\n' > far.txt
+  run "$fmscore" --summary true.txt far.txt; expect_code 0
+  grep -qE '^algebraic [0-9.e+]+ [0-9.e+]+ ' out.txt && ! grep -qE 'inf|nan' out.txt || fail "far matches: $(cat out.txt)"
+  printf '1e160 1e160 -1e160 1e160\n1 2 3 4\n' > farther.txt
+  run "$fmscore" --summary true.txt farther.txt; expect_code 3; expect_err "farther.txt: match 1: its algebraic distance overflows"; expect_no_stdout ;;
 gric)
   # The degeneracy diagnosis in the JSON, the summary and the warning.
   "$fmsynth" --n 100 --sigma 0.5 --seed 3 > general.txt

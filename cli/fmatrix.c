@@ -439,8 +439,10 @@ int main(int argc, char **argv)
     code = run(e, &opts);
   fm_estimator_free(e);
   free(opts.given);
-  /* A full disk or a closed standard output is no success. */
-  if (!cli_close_output(prog, stdout, "<stdout>") && code == CLI_EXIT_OK)
+  /* A full disk or a closed standard output is no success; with --batch
+   * it is the largest status, whatever the pairs' (their lines are lost). */
+  if (!cli_close_output(prog, stdout, "<stdout>") &&
+      (code == CLI_EXIT_OK || (opts.batch && code < CLI_EXIT_OUTPUT)))
     code = CLI_EXIT_OUTPUT;
   return code;
 }

@@ -440,6 +440,12 @@ batch)
   printf 'p1.txt\nfew.txt\n' > list2.txt
   run "$fmatrix" --batch list2.txt; expect_code 1
   sed -n 2p out.txt | grep -qF '"exit_status": 1, "error": "method' || fail "few.txt: $(sed -n 2p out.txt)"
+  # Lines that cannot be written are status 4, whatever the pairs'.
+  if [ -w /dev/full ]; then
+    "$fmatrix" --batch list2.txt > /dev/full 2> err.txt; code=$?
+    [ "$code" -eq 4 ] || fail "--batch to /dev/full: exit $code, expected 4"
+    grep -qF "cannot write" err.txt || fail "--batch to /dev/full: $(cat err.txt)"
+  fi
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"

@@ -306,9 +306,10 @@ FM_API const char *fm_result_warning(const fm_result *self);
  *   inliers. Streams keyed by (seed, run): the same bits for every
  *   "threads". Runs that fail are counted and left out.
  * sigma is estimated from the Sampson distances of the matches with
- * weight, sigma^2 = sum w_i d_i^2 / (sum w_i - 7); with covariances
- * (fm_estimate_weighted) those are taken as they are (sigma = 1).
- * Both need more than 7 matches with weight (FM_ETOOFEW). */
+ * weight, sigma^2 = sum w_i d_i^2 / (sum w_i - p), p = 7 the degrees of
+ * freedom of F (4 for the affine F of "affine" and "ransac-affine"); with
+ * covariances (fm_estimate_weighted) those are taken as they are
+ * (sigma = 1). Both need more than p matches with weight (FM_ETOOFEW). */
 typedef enum fm_epipole_status {
   FM_EPIPOLE_NONE = -1,         /* no uncertainty was computed */
   FM_EPIPOLE_FINITE = 0,        /* its confidence ellipse is bounded */

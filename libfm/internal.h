@@ -799,8 +799,9 @@ typedef struct fmi_uncertainty {
 fm_status fmi_uncertainty_compute(fm_estimator *self, fm_result *r);
 /* The noise level of the matches of nonzero weight (fmi_result_weight)
  * under r->F[0]: from their Sampson distances with p = 7 degrees of
- * freedom (Sect. 3.8.2); 1 when the matches have covariances (taken as
- * given). NaN when no more than 7 matches carry weight. */
+ * freedom (Sect. 3.8.2; 4 for the affine F); 1 when the matches have
+ * covariances (taken as given). NaN when no more than p matches carry
+ * weight. */
 double fmi_uncertainty_sigma(const fm_result *r);
 /* The weight of match i in the criterion r->F[0] minimises (1 for the
  * methods that weight every match alike). */

@@ -26,9 +26,20 @@ double fmi_result_weight(const fm_result *r, size_t i)
   return r->inliers ? r->inliers[i] : 1;
 }
 
+/* The degrees of freedom of the estimated F: 7, or 4 for the affine F of
+ * Sect. 5.3 (five entries up to scale). */
+static int degrees_of_freedom(const fm_result *r)
+{
+  return r->method == FMI_METHOD_AFFINE ||
+                 r->method == FMI_METHOD_RANSAC_AFFINE
+             ? 4
+             : 7;
+}
+
 double fmi_uncertainty_sigma(const fm_result *r)
 {
   double sum = 0, count = 0;
+  int dof = degrees_of_freedom(r);
   size_t i;
   for (i = 0; i < r->n; i++) {
     double d, w = fmi_result_weight(r, i);
@@ -38,9 +49,9 @@ double fmi_uncertainty_sigma(const fm_result *r)
     sum += w * d * d;
     count += w;
   }
-  if (!(count > 7))
+  if (!(count > dof))
     return NAN;
-  return r->cov1 ? 1 : sqrt(sum / (count - 7));
+  return r->cov1 ? 1 : sqrt(sum / (count - dof));
 }
 
 /* The criterion (FMI_CRIT_*) whose minimiser r->F[0] is, or -1 when the
@@ -440,9 +451,10 @@ static fm_status estimate_sigma(fm_estimator *self, const fm_result *r,
 {
   u->sigma = fmi_uncertainty_sigma(r);
   if (u->sigma != u->sigma) {
-    fmi_message_set(self->message, "the uncertainty of F needs more than 7 "
-                    "matches (inliers) with weight: F has 7 degrees of "
-                    "freedom");
+    int dof = degrees_of_freedom(r);
+    fmi_message_set(self->message, "the uncertainty of F needs more than %d "
+                    "matches (inliers) with weight: %s has %d degrees of "
+                    "freedom", dof, dof == 7 ? "F" : "the affine F", dof);
     return FM_ETOOFEW;
   }
   return FM_OK;

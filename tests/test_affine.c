@@ -246,6 +246,60 @@ static void test_samples_needed(void)
         fmi_samples_needed_sized(0.5, 0.99, 1000000, 7));
 }
 
+/* The noise level of the uncertainty takes out the affine F's 4 degrees of
+ * freedom, not the 7 of a general F: sigma^2 = sum d^2 / (n - 4) of the
+ * Sampson distances, and 5 matches are enough. Averaged over scenes of 8
+ * matches it is the noise level, not twice it. */
+static void test_uncertainty_sigma(void)
+{
+  static const char *const methods[2] = {"affine", "ransac-affine"};
+  double mean_sigma2 = 0;
+  int m, k, runs = 0;
+  for (m = 0; m < 2; m++) {
+    affine_scene s;
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = NULL;
+    double d[N], w[N], sum = 0, count = 0;
+    size_t i;
+    CHECK(make_affine(&s, "weak-perspective", 12, 1, 0, 5));
+    fm_estimator_set_string(e, "method", methods[m]);
+    fm_estimator_set_string(e, "uncertainty", "statistical");
+    fm_estimator_set_int(e, "uncertainty-runs", 10);
+    CHECK_STATUS(fm_estimate(e, 12, s.x1, s.x2, &r), FM_OK);
+    CHECK_STATUS(fm_result_get_residuals(r, FM_DISTANCE_SAMPSON, d), FM_OK);
+    CHECK_STATUS(fm_result_get_weights(r, w), FM_OK);
+    for (i = 0; i < 12; i++) {
+      sum += w[i] * d[i] * d[i];
+      count += w[i];
+    }
+    CHECK_NEAR(fm_result_uncertainty_sigma(r), sqrt(sum / (count - 4)),
+               1e-12);
+    fm_result_free(r);
+    r = NULL;
+    CHECK_STATUS(fm_estimate(e, 5, s.x1, s.x2, &r), FM_OK);
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+  for (k = 0; k < 40; k++) {
+    affine_scene s;
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = NULL;
+    CHECK(make_affine(&s, "weak-perspective", 8, 1, 0, 100 + k));
+    fm_estimator_set_string(e, "method", "affine");
+    fm_estimator_set_string(e, "uncertainty", "statistical");
+    fm_estimator_set_int(e, "uncertainty-runs", 10);
+    if (fm_estimate(e, 8, s.x1, s.x2, &r) == FM_OK) {
+      mean_sigma2 += pow(fm_result_uncertainty_sigma(r), 2);
+      runs++;
+    }
+    fm_result_free(r);
+    fm_estimator_free(e);
+  }
+  CHECK(runs == 40);
+  mean_sigma2 /= runs;
+  CHECK(mean_sigma2 > 0.6 && mean_sigma2 < 1.6);
+}
+
 int main(void)
 {
   test_scenes();
@@ -254,5 +308,6 @@ int main(void)
   test_bad_input();
   test_chance();
   test_samples_needed();
+  test_uncertainty_sigma();
   return test_finish("test_affine");
 }

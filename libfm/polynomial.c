@@ -239,6 +239,10 @@ int fmi_polynomial_real_parts(int degree, const double *a, double *re)
     C[degree * k] = -a[degree - 1 - k] / a[degree];
   for (k = 1; k < degree; k++)
     C[k + degree * (k - 1)] = 1;
+  /* dgeev refuses NaN and infinite entries, and its error handler writes
+   * to standard error: coefficients that overflowed have no roots here. */
+  if (!fmi_all_finite((size_t)degree, C))
+    return 0;
   if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', degree, C, degree, re,
                          wi, NULL, 1, NULL, 1, work, FMI_COMPANION_WORK) != 0)
     return 0;

@@ -1,9 +1,11 @@
 /* Projective reconstruction, Appendix A: cameras from F, the five-point
  * basis, the four triangulation methods, and the flags of points at
  * infinity, behind a camera and on the baseline. */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <lapacke.h>
 
@@ -447,6 +449,33 @@ static void test_bad_frames(void)
                                       NULL), FM_EINVAL);
 }
 
+/* Far matches whose polynomial overflows: the optimal method fails or
+ * succeeds without LAPACK's error handler writing to standard error. */
+static void test_far_optimal(void)
+{
+  const double F[9] = {-9.37e-08, -1.47e-06, 1.35e-03, 5.10e-06, 9.99e-07,
+                       -2.27e-02, -3.39e-03, 2.13e-02, 9.995e-01};
+  const double x1[2] = {1e200, 1e200}, x2[2] = {-1e200, 1e200};
+  double P1[12], P2[12], X[4], errors[2];
+  unsigned char flags;
+  FILE *sink = tmpfile();
+  int saved = dup(2);
+  long written;
+  CHECK(sink != NULL && saved >= 0);
+  CHECK_STATUS(fm_cameras_canonical(F, P1, P2), FM_OK);
+  fflush(stderr);
+  dup2(fileno(sink), 2);
+  fm_triangulate(P1, P2, FM_TRIANGULATE_OPTIMAL, 1, x1, x2, X, errors,
+                 &flags);
+  fflush(stderr);
+  dup2(saved, 2);
+  close(saved);
+  fseek(sink, 0, SEEK_END);
+  written = ftell(sink);
+  fclose(sink);
+  CHECK(written == 0);
+}
+
 int main(void)
 {
   test_cameras();
@@ -460,5 +489,6 @@ int main(void)
   test_orient();
   test_affine_cameras();
   test_bad_frames();
+  test_far_optimal();
   return test_finish("test_reconstruct");
 }

@@ -21,10 +21,19 @@ int fmi_unit_point4(double X[4])
 {
   double norm = sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2] + X[3] * X[3]);
   static const int order[4] = {3, 0, 1, 2};
-  double sign = 0;
+  double sign = 0, big = 0;
   int k;
-  if (!(norm > 0) || !isfinite(norm))
-    return 0;
+  if (!(norm >= 0x1p-500) || !isfinite(norm)) {
+    /* The squares overflowed or underflowed: a homogeneous point has no
+     * scale, so take it by its largest entry first. */
+    for (k = 0; k < 4; k++)
+      big = fmax(big, fabs(X[k]));
+    if (!(big > 0) || !isfinite(big))
+      return 0;
+    for (k = 0; k < 4; k++)
+      X[k] /= big;
+    norm = sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2] + X[3] * X[3]);
+  }
   for (k = 0; k < 4 && sign == 0; k++)
     if (X[order[k]] != 0)
       sign = X[order[k]] > 0 ? 1 : -1;

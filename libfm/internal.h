@@ -855,8 +855,8 @@ fm_status fmi_fdiff_sample(const double F1[9], const double F2[9],
 /* ---- projective reconstruction (basis.c) -------------------------------- */
 
 /* Scales the homogeneous scene point X to unit norm with X4 >= 0 (when
- * X4 = 0, the first non-zero coordinate positive); 0 when it is zero or
- * not finite. */
+ * X4 = 0, the first non-zero coordinate positive), whatever its scale; 0
+ * when it is zero or not finite. */
 int fmi_unit_point4(double X[4]);
 
 /* ---- affine cameras (affine.c, affine_ransac.c), Sect. 5.3 ------------- */

@@ -449,6 +449,30 @@ static void test_bad_frames(void)
                                       NULL), FM_EINVAL);
 }
 
+/* A homogeneous point has no scale: five points scaled by 1e-200 or
+ * 1e200, each differently, give the frame of the unscaled ones. */
+static void test_basis_scale(void)
+{
+  const double X[20] = {0.3, -1.2, 2, 1, 1.5, 0.2, -0.7, 1, -0.4, 0.9,
+                        1.1, 1, 2.2, 1.7, 0.1, 1, 0.5, 0.5, 3, 1};
+  const double scales[5] = {1e-200, 1e200, 1, 1e-300, 1e300};
+  double Y[20], H[16], G[16], Y0[4], Y1[4], dot;
+  int i, k;
+  CHECK_STATUS(fm_projective_basis(X, H, NULL), FM_OK);
+  for (i = 0; i < 20; i++)
+    Y[i] = X[i] * scales[i / 4];
+  CHECK_STATUS(fm_projective_basis(Y, G, NULL), FM_OK);
+  /* Both map each point to the same standard point (unit vectors, whose
+   * sign rounding may decide at W = 0). */
+  for (k = 0; k < 5; k++) {
+    CHECK_STATUS(fm_transform_points(H, 1, &X[4 * k], Y0), FM_OK);
+    CHECK_STATUS(fm_transform_points(G, 1, &X[4 * k], Y1), FM_OK);
+    for (i = 0, dot = 0; i < 4; i++)
+      dot += Y0[i] * Y1[i];
+    CHECK_NEAR(fabs(dot), 1, 1e-12);
+  }
+}
+
 /* Far matches whose polynomial overflows: the optimal method fails or
  * succeeds without LAPACK's error handler writing to standard error. */
 static void test_far_optimal(void)
@@ -490,5 +514,6 @@ int main(void)
   test_affine_cameras();
   test_bad_frames();
   test_far_optimal();
+  test_basis_scale();
   return test_finish("test_reconstruct");
 }

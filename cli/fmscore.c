@@ -68,6 +68,10 @@ static int parse_args(int argc, char **argv, run_options *opts)
     cli_error(prog, "the file of F is needed (see fmscore --help)");
     return CLI_EXIT_USAGE;
   }
+  if (opts->json && opts->summary) {
+    cli_error(prog, "--json and --summary do not go together");
+    return CLI_EXIT_USAGE;
+  }
   if (strcmp(opts->F_path, "-") == 0 &&
       (!opts->path || strcmp(opts->path, "-") == 0)) {
     cli_error(prog, "F and the matches cannot both come from standard input");

@@ -602,6 +602,7 @@ fmscore)
   run "$fmscore" --bogus b.txt m.txt; expect_code 2; expect_err "unknown option '--bogus'"
   run "$fmscore" b.txt m.txt m.txt; expect_code 2; expect_err "more than one matches file"
   run "$fmscore" --json=1 b.txt m.txt; expect_code 2; expect_err "takes no value"
+  run "$fmscore" --json --summary b.txt m.txt; expect_code 2; expect_err "do not go together"; expect_no_stdout
   printf '# nothing\n' > empty.txt
   run "$fmscore" b.txt empty.txt; expect_code 3; expect_err "fmscore: error: empty.txt: no matches to score"; expect_no_stdout
   printf '1 2 3\n' > short.txt

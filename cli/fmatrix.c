@@ -380,7 +380,8 @@ static int run(fm_estimator *e, const run_options *opts)
     /* Options that do not go together are a bad command line. */
     code = status == FM_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
   } else if (opts->reconstruct &&
-             !cli_reconstruct(prog, r, m.x1, m.x2,
+             !cli_reconstruct(prog, opts->path ? opts->path : "<stdin>", r,
+                              m.x1, m.x2,
                               reconstruction_method(opts), &rec)) {
     code = CLI_EXIT_FAILURE;
   } else if (opts->mask && !write_mask(opts->mask, r)) {

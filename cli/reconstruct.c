@@ -32,9 +32,9 @@ static double *inlier_matches(const fm_result *r, const double *x1,
   return in;
 }
 
-int cli_reconstruct(const char *prog, const fm_result *r, const double *x1,
-                    const double *x2, fm_triangulation method,
-                    cli_reconstruction *out)
+int cli_reconstruct(const char *prog, const char *name, const fm_result *r,
+                    const double *x1, const double *x2,
+                    fm_triangulation method, cli_reconstruction *out)
 {
   size_t n = fm_result_match_count(r), count = 0;
   double F[9], *in = inlier_matches(r, x1, x2, &count);
@@ -59,7 +59,7 @@ int cli_reconstruct(const char *prog, const fm_result *r, const double *x1,
                             out->errors, out->flags);
   free(in);
   if (status != FM_OK) {
-    cli_error(prog, "the reconstruction failed (%s)",
+    cli_error(prog, "%s: the reconstruction failed (%s)", name,
               fm_status_string(status));
     return 0;
   }

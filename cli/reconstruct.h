@@ -18,10 +18,10 @@ typedef struct cli_reconstruction {
 
 /* The canonical cameras of r's F, oriented so that its inliers lie in
  * front of both, and every match x1[i] <-> x2[i] triangulated by method.
- * Returns 1, or 0 after printing the error. */
-int cli_reconstruct(const char *prog, const fm_result *r, const double *x1,
-                    const double *x2, fm_triangulation method,
-                    cli_reconstruction *out);
+ * Returns 1, or 0 after printing the error (about the matches of name). */
+int cli_reconstruct(const char *prog, const char *name, const fm_result *r,
+                    const double *x1, const double *x2,
+                    fm_triangulation method, cli_reconstruction *out);
 void cli_reconstruction_free(cli_reconstruction *rec);
 
 /* The "reconstruction" member of fmatrix's JSON (name and value, no

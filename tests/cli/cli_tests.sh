@@ -662,6 +662,10 @@ PY
   # The reconstruction of affine cameras' matches by method affine.
   "$fmsynth" --n 30 --sigma 0.5 --seed 4 --projection orthographic > a.txt
   run "$fmatrix" --method affine --reconstruct a.txt; expect_code 0
+  # A failed reconstruction names the file, as a failed estimate does.
+  awk '!/^#/ { printf "%.17g %.17g %.17g %.17g\n", $1 + 1e8, $2 + 1e8, $3 + 1e8, $4 + 1e8 }' m.txt > far.txt
+  run "$fmatrix" --reconstruct far.txt; expect_code 1
+  expect_err "fmatrix: error: far.txt: the reconstruction failed (degenerate configuration)"; expect_no_stdout
   # Bad command lines.
   run "$fmatrix" --triangulation optimal m.txt; expect_code 2
   expect_err "--triangulation goes with --reconstruct"

@@ -224,6 +224,11 @@ static int run(const run_options *opts)
   }
   status = fm_fdiff(F[0], F[1], opts->size1, opts->size2, opts->samples,
                     opts->seed, &mean, &spread, &max);
+  if (status == FM_EINVAL) {
+    /* The arguments were checked: only the sizes can be at fault. */
+    cli_error(prog, "the image sizes are too large: the distances overflow");
+    return CLI_EXIT_USAGE;
+  }
   if (status != FM_OK) {
     cli_error(prog, "%s", status == FM_EDEGENERATE
                               ? "the distance is not defined: the epipolar "

@@ -203,6 +203,8 @@ fm_status fm_fdiff(const double F1[9], const double F2[9],
       return FM_EDEGENERATE;
     for (j = 0; j < 4; j++) {
       double x = d[j] / unit, delta = x - m;
+      if (!isfinite(d[j]))
+        return FM_EINVAL; /* sizes near the largest double overflow */
       m += delta / (double)(4 * k + j + 1);
       m2 += delta * (x - m);
       top = d[j] > top ? d[j] : top;

@@ -105,8 +105,8 @@ FM_API fm_status fm_normalize_F(const double F[9], double out[9]);
  * last bit and does not depend on the order in which samples are taken.
  * It is 0 for F2 = lambda F1 and grows with their difference. Neither F
  * needs rank 2. FM_EINVAL for a NULL or non-finite F, a size that is not
- * positive and finite, samples outside [1, FM_FDIFF_MAX_SAMPLES] or a
- * negative seed; FM_EDEGENERATE for F = 0, or when the epipolar lines of
+ * positive and finite (or so large that a distance overflows), samples
+ * outside [1, FM_FDIFF_MAX_SAMPLES] or a negative seed; FM_EDEGENERATE for F = 0, or when the epipolar lines of
  * one F hardly ever cross the other image (fewer than one in 10^4 points:
  * the views do not overlap under it). */
 FM_API fm_status fm_fdiff(const double F1[9], const double F2[9],

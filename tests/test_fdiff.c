@@ -187,6 +187,15 @@ static void bad_input(void)
                FM_EINVAL);
   CHECK_STATUS(fm_fdiff(F, away, size640, size640, 10, 0, &mean, NULL,
                         NULL), FM_EDEGENERATE);
+  {
+    /* Distances beyond the largest double. */
+    const double largest[2] = {1.7e308, 1.7e308};
+    const double C[9] = {1e-7, 1e-6, 1e-3, 5e-6, 1e-6, -2e-2, -3e-3, 2e-2, 1};
+    double G[9];
+    shifted_rows(0, G);
+    CHECK_STATUS(fm_fdiff(C, G, largest, largest, 2000, 0, &mean, NULL,
+                          NULL), FM_EINVAL);
+  }
   CHECK(mean == -1); /* nothing written on failure */
   CHECK_STATUS(fmi_fdiff_sample(F, F, size640, size640, 0, -1, N),
                FM_EINVAL);

@@ -555,6 +555,8 @@ fdiff)
   run "$fdiff" a.txt b.txt; expect_code 2; expect_err "fdiff: error: the size of image 1 is needed"
   run "$fdiff" --width 640 --height 0 a.txt b.txt; expect_code 2; expect_err "--height needs a positive number"
   run "$fdiff" --width 640 --height 480 --samples 1.5 a.txt b.txt; expect_code 2; expect_err "--samples needs an integer"
+  printf '1e-7 1e-6 1e-3\n5e-6 1e-6 -2e-2\n-3e-3 2e-2 1\n' > c.txt
+  run "$fdiff" --width 1.7e308 --height 1.7e308 a.txt c.txt; expect_code 2; expect_err "the image sizes are too large"; expect_no_stdout
   run "$fdiff" --width 640 --height 480 --seed -1 a.txt b.txt; expect_code 2; expect_err "--seed needs an integer"
   run "$fdiff" --width 640 --height 480 a.txt; expect_code 2; expect_err "two files of F are needed"
   run "$fdiff" --width 640 --height 480 - - < a.txt; expect_code 2; expect_err "only one of the two"

@@ -380,7 +380,8 @@ static int run(fm_estimator *e, const run_options *opts)
     /* Options that do not go together are a bad command line. */
     code = status == FM_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
   } else if (opts->reconstruct &&
-             !cli_reconstruct(prog, r, m.x1, m.x2,
+             !cli_reconstruct(prog, opts->path ? opts->path : "<stdin>", r,
+                              m.x1, m.x2,
                               reconstruction_method(opts), &rec)) {
     code = CLI_EXIT_FAILURE;
   } else if (opts->mask && !write_mask(opts->mask, r)) {
@@ -439,8 +440,10 @@ int main(int argc, char **argv)
     code = run(e, &opts);
   fm_estimator_free(e);
   free(opts.given);
-  /* A full disk or a closed standard output is no success. */
-  if (!cli_close_output(prog, stdout, "<stdout>") && code == CLI_EXIT_OK)
+  /* A full disk or a closed standard output is no success; with --batch
+   * it is the largest status, whatever the pairs' (their lines are lost). */
+  if (!cli_close_output(prog, stdout, "<stdout>") &&
+      (code == CLI_EXIT_OK || (opts.batch && code < CLI_EXIT_OUTPUT)))
     code = CLI_EXIT_OUTPUT;
   return code;
 }

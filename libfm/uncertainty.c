@@ -451,9 +451,10 @@ static fm_status estimate_sigma(fm_estimator *self, const fm_result *r,
 {
   u->sigma = fmi_uncertainty_sigma(r);
   if (u->sigma != u->sigma) {
+    int dof = estimate_dof(r);
     fmi_message_set(self->message, "the uncertainty of F needs more than %d "
-                    "matches (inliers) with weight: F has %d degrees of "
-                    "freedom", estimate_dof(r), estimate_dof(r));
+                    "matches (inliers) with weight: %s has %d degrees of "
+                    "freedom", dof, dof == 7 ? "F" : "the affine F", dof);
     return FM_ETOOFEW;
   }
   return FM_OK;

@@ -440,6 +440,12 @@ batch)
   printf 'p1.txt\nfew.txt\n' > list2.txt
   run "$fmatrix" --batch list2.txt; expect_code 1
   sed -n 2p out.txt | grep -qF '"exit_status": 1, "error": "method' || fail "few.txt: $(sed -n 2p out.txt)"
+  # Lines that cannot be written are status 4, whatever the pairs'.
+  if [ -w /dev/full ]; then
+    "$fmatrix" --batch list2.txt > /dev/full 2> err.txt; code=$?
+    [ "$code" -eq 4 ] || fail "--batch to /dev/full: exit $code, expected 4"
+    grep -qF "cannot write" err.txt || fail "--batch to /dev/full: $(cat err.txt)"
+  fi
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
@@ -549,6 +555,8 @@ fdiff)
   run "$fdiff" a.txt b.txt; expect_code 2; expect_err "fdiff: error: the size of image 1 is needed"
   run "$fdiff" --width 640 --height 0 a.txt b.txt; expect_code 2; expect_err "--height needs a positive number"
   run "$fdiff" --width 640 --height 480 --samples 1.5 a.txt b.txt; expect_code 2; expect_err "--samples needs an integer"
+  printf '1e-7 1e-6 1e-3\n5e-6 1e-6 -2e-2\n-3e-3 2e-2 1\n' > c.txt
+  run "$fdiff" --width 1.7e308 --height 1.7e308 a.txt c.txt; expect_code 2; expect_err "the image sizes are too large"; expect_no_stdout
   run "$fdiff" --width 640 --height 480 --seed -1 a.txt b.txt; expect_code 2; expect_err "--seed needs an integer"
   run "$fdiff" --width 640 --height 480 a.txt; expect_code 2; expect_err "two files of F are needed"
   run "$fdiff" --width 640 --height 480 - - < a.txt; expect_code 2; expect_err "only one of the two"
@@ -596,6 +604,7 @@ fmscore)
   run "$fmscore" --bogus b.txt m.txt; expect_code 2; expect_err "unknown option '--bogus'"
   run "$fmscore" b.txt m.txt m.txt; expect_code 2; expect_err "more than one matches file"
   run "$fmscore" --json=1 b.txt m.txt; expect_code 2; expect_err "takes no value"
+  run "$fmscore" --json --summary b.txt m.txt; expect_code 2; expect_err "do not go together"; expect_no_stdout
   printf '# nothing\n' > empty.txt
   run "$fmscore" b.txt empty.txt; expect_code 3; expect_err "fmscore: error: empty.txt: no matches to score"; expect_no_stdout
   printf '1 2 3\n' > short.txt
@@ -606,7 +615,13 @@ fmscore)
   run "$fmscore" b.txt inf.txt; expect_code 3; expect_err "fmscore: error: inf.txt:1: "
   printf '0 0 0\n0 0 0\n0 0 0\n' > zero.txt
   run "$fmscore" zero.txt m.txt; expect_code 1; expect_err "F is zero"; expect_no_stdout
-  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open" ;;
+  run "$fmscore" b.txt missing.txt; expect_code 3; expect_err "missing.txt: cannot open"
+  # Far matches: statistics without overflow, and no NaN taken for a number.
+  printf '1e100 1e100 -1e100 1e100\n1 2 3 4\n' > far.txt
+  run "$fmscore" --summary true.txt far.txt; expect_code 0
+  grep -qE '^algebraic [0-9.e+]+ [0-9.e+]+ ' out.txt && ! grep -qE 'inf|nan' out.txt || fail "far matches: $(cat out.txt)"
+  printf '1e160 1e160 -1e160 1e160\n1 2 3 4\n' > farther.txt
+  run "$fmscore" --summary true.txt farther.txt; expect_code 3; expect_err "farther.txt: match 1: its algebraic distance overflows"; expect_no_stdout ;;
 gric)
   # The degeneracy diagnosis in the JSON, the summary and the warning.
   "$fmsynth" --n 100 --sigma 0.5 --seed 3 > general.txt
@@ -649,6 +664,10 @@ PY
   # The reconstruction of affine cameras' matches by method affine.
   "$fmsynth" --n 30 --sigma 0.5 --seed 4 --projection orthographic > a.txt
   run "$fmatrix" --method affine --reconstruct a.txt; expect_code 0
+  # A failed reconstruction names the file, as a failed estimate does.
+  awk '!/^#/ { printf "%.17g %.17g %.17g %.17g\n", $1 + 1e8, $2 + 1e8, $3 + 1e8, $4 + 1e8 }' m.txt > far.txt
+  run "$fmatrix" --reconstruct far.txt; expect_code 1
+  expect_err "fmatrix: error: far.txt: the reconstruction failed (degenerate configuration)"; expect_no_stdout
   # Bad command lines.
   run "$fmatrix" --triangulation optimal m.txt; expect_code 2
   expect_err "--triangulation goes with --reconstruct"

@@ -19,6 +19,8 @@ option(FM_BUILD_TESTS "Build the tests (CTest)" ON)
 option(FM_BUILD_BENCH "Build the benchmarks" ON)
 option(FM_WERROR "Treat compiler warnings as errors" OFF)
 option(FM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FM_FUZZ "Build the libFuzzer targets, everything instrumented (clang)" OFF)
+option(FM_TSAN "Build with ThreadSanitizer" OFF)
 set(FM_BUILD_OCTAVE AUTO CACHE STRING
     "Build the Octave/MATLAB MEX front end: ON, OFF or AUTO (when found)")
 set_property(CACHE FM_BUILD_OCTAVE PROPERTY STRINGS AUTO ON OFF)

@@ -31,9 +31,10 @@ fm_status fm_normalize_F(const double F[9], double out[9])
   /* The norm of F / big: no square overflows or underflows. */
   for (i = 0; i < 9; i++)
     norm += (F[i] / big) * (F[i] / big);
-  scale = (F[arg] < 0 ? -1 : 1) / (big * sqrt(norm));
+  /* Divided by big first: 1 / big overflows for a subnormal big. */
+  scale = (F[arg] < 0 ? -1 : 1) / sqrt(norm);
   for (i = 0; i < 9; i++)
-    out[i] = F[i] * scale;
+    out[i] = F[i] / big * scale;
   return FM_OK;
 }
 

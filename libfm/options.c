@@ -225,7 +225,11 @@ static int parse_double(const char *text, double *value)
   char *end;
   errno = 0;
   *value = c_strtod(text, &end);
-  return end != text && *end == '\0' && errno == 0 && isfinite(*value);
+  /* A subnormal result sets ERANGE, but it is the double nearest the text,
+   * as set_double takes it (and get_string writes it): only an underflow to
+   * zero and an overflow are refused. */
+  return end != text && *end == '\0' && isfinite(*value) &&
+         (errno == 0 || *value != 0);
 }
 
 /* A decimal integer, [+-]digits and nothing else: a fraction or an exponent

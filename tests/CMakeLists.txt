@@ -65,3 +65,8 @@ if(NOT FM_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
+
+# The libFuzzer targets and their bounded runs (preset "fuzz").
+if(FM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

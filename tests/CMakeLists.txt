@@ -3,7 +3,7 @@
 set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
     test_cubic test_synth test_noise test_threads
     test_qr test_param test_criteria test_nonlinear test_nlopt_agreement
-    test_null test_range test_robust)
+    test_null test_range test_robust test_bad_input)
 add_library(fm_test_support STATIC scenes.c)
 target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
 target_include_directories(fm_test_support PRIVATE ${PROJECT_SOURCE_DIR}/libfm)

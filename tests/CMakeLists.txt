@@ -70,3 +70,56 @@ endif()
 if(FM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The ABI against the committed baseline (tests/abi_test.sh; Debian:
+# abigail-tools), on the plain build only: the baseline is of it.
+find_program(FM_ABIDW abidw)
+find_program(FM_ABIDIFF abidiff)
+if(NOT FM_SANITIZE AND NOT FM_FUZZ AND NOT FM_TSAN)
+  if(FM_ABIDW AND FM_ABIDIFF)
+    add_test(NAME abi_compatible
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi_test.sh
+              $<TARGET_FILE:fmatrix> ${PROJECT_SOURCE_DIR})
+  else()
+    message(STATUS "abidw/abidiff not found: the ABI check is not run")
+  endif()
+endif()
+
+# Golden --json outputs of fixed inputs and methods (tests/golden_test.sh).
+if(FM_BUILD_CLI)
+  add_test(NAME golden_json
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh
+            $<TARGET_FILE_DIR:fmatrix_tool> ${PROJECT_SOURCE_DIR})
+endif()
+
+# The C tests and the command-line cases again under valgrind (label
+# "valgrind", the test preset of that name; the default preset leaves them
+# out): any memory error or leak fails. The tools run through wrappers.
+find_program(FM_VALGRIND valgrind)
+if(FM_VALGRIND AND NOT FM_SANITIZE AND NOT FM_FUZZ AND NOT FM_TSAN)
+  set(FM_VALGRIND_RUN ${FM_VALGRIND} -q --error-exitcode=99 --leak-check=full
+      --errors-for-leak-kinds=definite,indirect,possible)
+  set(FM_TEST_ARGS_test_realdata ${FM_TEST_DATA})
+  foreach(t ${FM_C_TESTS} test_locale test_realdata)
+    add_test(NAME valgrind_${t}
+      COMMAND ${FM_VALGRIND_RUN} $<TARGET_FILE:${t}> ${FM_TEST_ARGS_${t}})
+    set_tests_properties(valgrind_${t} PROPERTIES LABELS valgrind
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+  if(FM_BUILD_CLI)
+    string(REPLACE ";" " " run "${FM_VALGRIND_RUN}")
+    foreach(tool fmatrix fmsynth)
+      file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/valgrind-bin/${tool}
+        CONTENT "#!/bin/sh\nexec ${run} $<TARGET_FILE:${tool}_tool> \"$@\"\n"
+        FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+                         GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+    endforeach()
+    foreach(c ${FM_CLI_CASES})
+      add_test(NAME valgrind_cli_${c}
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh
+                ${CMAKE_CURRENT_BINARY_DIR}/valgrind-bin ${PROJECT_SOURCE_DIR}
+                ${c})
+      set_tests_properties(valgrind_cli_${c} PROPERTIES LABELS valgrind)
+    endforeach()
+  endif()
+endif()

@@ -52,7 +52,8 @@ if(FM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-# Not with the sanitizers: Octave cannot load an instrumented library.
-if(NOT FM_BUILD_OCTAVE STREQUAL "OFF" AND NOT FM_SANITIZE)
+# With the sanitizers, Octave runs with their runtimes preloaded
+# (octave/CMakeLists.txt); not with the fuzzing or thread instrumentation.
+if(NOT FM_BUILD_OCTAVE STREQUAL "OFF" AND NOT FM_FUZZ AND NOT FM_TSAN)
   add_subdirectory(octave)
 endif()

@@ -23,8 +23,13 @@ set(mex_cflags "-std=c99 -Wall -Wextra -pedantic")
 if(FM_WERROR)
   string(APPEND mex_cflags " -Werror")
 endif()
-set(mkoct ${CMAKE_COMMAND} -E env "CFLAGS=${mex_cflags}" ${FM_MKOCTFILE} --mex
-    -I${PROJECT_SOURCE_DIR}/libfm)
+set(mex_ldflags "")
+if(FM_SANITIZE)
+  string(APPEND mex_cflags " -fsanitize=address,undefined -fno-omit-frame-pointer")
+  set(mex_ldflags "-fsanitize=address,undefined")
+endif()
+set(mkoct ${CMAKE_COMMAND} -E env "CFLAGS=${mex_cflags}" "LDFLAGS=${mex_ldflags}"
+    ${FM_MKOCTFILE} --mex -I${PROJECT_SOURCE_DIR}/libfm)
 
 # The shared helpers once, then one MEX per function (distinct object
 # names, so parallel builds do not collide).
@@ -87,4 +92,20 @@ if(FM_BUILD_TESTS)
             ${out}/package/fmatrix-${PROJECT_VERSION}.tar.gz)
   set_tests_properties(octave_package_build PROPERTIES FIXTURES_SETUP octave_tarball)
   set_tests_properties(octave_package_install PROPERTIES FIXTURES_REQUIRED octave_tarball)
+endif()
+
+# Under the sanitizers Octave, itself uninstrumented, loads their runtimes
+# first; its own allocations are not checked for leaks. The package tests,
+# which run CMake and the compiler, are left to the plain build.
+if(FM_BUILD_TESTS AND FM_SANITIZE)
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so
+                  OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_property(octave_tests DIRECTORY PROPERTY TESTS)
+  list(REMOVE_ITEM octave_tests octave_package_build octave_package_install)
+  set_tests_properties(octave_package_build octave_package_install
+                       PROPERTIES DISABLED TRUE)
+  set_tests_properties(${octave_tests} PROPERTIES ENVIRONMENT
+    "LD_PRELOAD=${asan_runtime}:${ubsan_runtime};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

@@ -4,10 +4,11 @@
 # crash, hang (a run over 10 s), leak or sanitizer report fails the test.
 set(FM_FUZZ_TARGETS fuzz_matches fuzz_covariances fuzz_options fuzz_estimate
     fuzz_geometry)
-# Runs per target in the suite, 1.1 million in all, and the longest input
-# (the parsers write a file per run: short inputs keep them fast).
-set(FM_FUZZ_RUNS_fuzz_matches 120000)
-set(FM_FUZZ_RUNS_fuzz_covariances 100000)
+# Runs per target in the suite, 1.5 million in all, and the longest input
+# (the parsers write a file per run, in /dev/shm: short inputs keep them
+# fast).
+set(FM_FUZZ_RUNS_fuzz_matches 300000)
+set(FM_FUZZ_RUNS_fuzz_covariances 300000)
 set(FM_FUZZ_RUNS_fuzz_options 300000)
 set(FM_FUZZ_RUNS_fuzz_geometry 600000)
 set(FM_FUZZ_RUNS_fuzz_estimate 2000)

@@ -19,6 +19,8 @@ option(FM_BUILD_TESTS "Build the tests (CTest)" ON)
 option(FM_BUILD_BENCH "Build the benchmarks" ON)
 option(FM_WERROR "Treat compiler warnings as errors" OFF)
 option(FM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FM_FUZZ "Build the libFuzzer targets, everything instrumented (clang)" OFF)
+option(FM_TSAN "Build with ThreadSanitizer" OFF)
 set(FM_BUILD_OCTAVE AUTO CACHE STRING
     "Build the Octave/MATLAB MEX front end: ON, OFF or AUTO (when found)")
 set_property(CACHE FM_BUILD_OCTAVE PROPERTY STRINGS AUTO ON OFF)
@@ -50,7 +52,8 @@ if(FM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-# Not with the sanitizers: Octave cannot load an instrumented library.
-if(NOT FM_BUILD_OCTAVE STREQUAL "OFF" AND NOT FM_SANITIZE)
+# With the sanitizers, Octave runs with their runtimes preloaded
+# (octave/CMakeLists.txt); not with the fuzzing or thread instrumentation.
+if(NOT FM_BUILD_OCTAVE STREQUAL "OFF" AND NOT FM_FUZZ AND NOT FM_TSAN)
   add_subdirectory(octave)
 endif()

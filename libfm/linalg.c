@@ -178,10 +178,12 @@ void fmi_propagate(int rows, int cols, const double *J, const double *C,
       for (e = 0; e < cols; e++)
         JC[cols * a + f] += J[cols * a + e] * C[cols * e + f];
     }
+  /* The upper triangle, mirrored: a covariance is symmetric to the bit. */
   for (a = 0; a < rows; a++)
-    for (b = 0; b < rows; b++) {
-      out[rows * a + b] = 0;
+    for (b = a; b < rows; b++) {
+      double sum = 0;
       for (f = 0; f < cols; f++)
-        out[rows * a + b] += JC[cols * a + f] * J[cols * b + f];
+        sum += JC[cols * a + f] * J[cols * b + f];
+      out[rows * a + b] = out[rows * b + a] = sum;
     }
 }

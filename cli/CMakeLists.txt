@@ -4,7 +4,10 @@ if(FM_LIBM)
   target_link_libraries(fm_cli_common PUBLIC m)
 endif()
 
-foreach(tool fmatrix fmsynth fdiff fmscore)
+# The tools, also for the test wrappers (tests/CMakeLists.txt).
+set(FM_CLI_TOOLS fmatrix fmsynth fdiff fmscore)
+set(FM_CLI_TOOLS ${FM_CLI_TOOLS} PARENT_SCOPE)
+foreach(tool ${FM_CLI_TOOLS})
   add_executable(${tool}_tool ${tool}.c)
   # Relative RPATH: the installed tools find the library wherever the
   # prefix is moved.

@@ -126,7 +126,7 @@ if(FM_VALGRIND AND NOT FM_SANITIZE AND NOT FM_FUZZ AND NOT FM_TSAN)
     FAIL_REGULAR_EXPRESSION "==[0-9]+== ")
   if(FM_BUILD_CLI)
     string(REPLACE ";" " " run "${FM_VALGRIND_RUN}")
-    foreach(tool fmatrix fmsynth)
+    foreach(tool ${FM_CLI_TOOLS})
       file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/valgrind-bin/${tool}
         CONTENT "#!/bin/sh\nexec ${run} $<TARGET_FILE:${tool}_tool> \"$@\"\n"
         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ

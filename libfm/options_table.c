@@ -27,7 +27,7 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "M-estimator (3.7.1), or the default: robust sampling with a "
     "threshold-marginalised score, local optimisation, a plane degeneracy "
     "test and a maximum-likelihood refinement of the inliers; for affine "
-    "cameras (5.3), orthogonal regression and its robust variant"},
+    "cameras (5.3), orthogonal regression and its robust variant", NULL},
   [FMI_EST_NORMALIZATION] = {
     "normalization", FM_OPTION_CHOICE, "isotropic",
     "none|isotropic|affine|isotropic-rms",
@@ -46,7 +46,7 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "relative singular value of the normalised U_n below which the linear "
     "system is rank deficient and the data degenerate (Sect. 5.2); never "
     "below the rounding level of the data, so that 0 still refuses data "
-    "that do not determine F"},
+    "that do not determine F", NULL},
   [FMI_EST_CRITERION] = {
     "criterion", FM_OPTION_CHOICE, "sampson",
     "epipolar|sampson|reprojection|iterative-linear",
@@ -156,48 +156,53 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "(first-order propagation through the minimised criterion, 3.8.2; "
     "method nonlinear but with criterion iterative-linear, and lmeds and "
     "ransac with a refine criterion, over their inliers; not the reweighted "
-    "8-point solves, which stop near a minimum, not on it) or statistical (the estimate repeated "
-    "on uncertainty-runs perturbations of the matches, 3.8.1; every method)"},
+    "8-point solves, which stop near a minimum, not on it) or statistical "
+    "(the estimate repeated on uncertainty-runs perturbations of the "
+    "matches, 3.8.1; every method)",
+    NULL},
   [FMI_EST_UNCERTAINTY_RUNS] = {
     "uncertainty-runs", FM_OPTION_INT, "1000", "[10, 10000000]",
-    "uncertainty statistical: the number of perturbed re-estimations"},
+    "uncertainty statistical: the number of perturbed re-estimations", NULL},
 };
 
 static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
   [FMI_SYN_N] = {"n", FM_OPTION_INT, "100", "[1, 100000000]",
-                 "number of matches"},
+                 "number of matches", NULL},
   [FMI_SYN_SIGMA] = {"sigma", FM_OPTION_DOUBLE, "0", "[0, 1e6]",
                      "standard deviation of the Gaussian noise added to each "
-                     "coordinate, pixels"},
+                     "coordinate, pixels", NULL},
   [FMI_SYN_OUTLIERS] = {"outliers", FM_OPTION_DOUBLE, "0", "[0, 1]",
                         "fraction of matches whose image-2 point is replaced "
-                        "by a uniformly random pixel"},
+                        "by a uniformly random pixel", NULL},
   [FMI_SYN_SEED] = {"seed", FM_OPTION_INT, "0", FMI_SEED_RANGE,
-                    "seed of the scene's random streams"},
+                    "seed of the scene's random streams", NULL},
   [FMI_SYN_WIDTH] = {"width", FM_OPTION_INT, "640", "[1, 1000000]",
-                     "image width, pixels (both images)"},
+                     "image width, pixels (both images)", NULL},
   [FMI_SYN_HEIGHT] = {"height", FM_OPTION_INT, "480", "[1, 1000000]",
-                      "image height, pixels (both images)"},
+                      "image height, pixels (both images)", NULL},
   [FMI_SYN_FOCAL] = {"focal", FM_OPTION_DOUBLE, "800", "[1e-6, 1e9]",
                      "focal length of both cameras, pixels (principal point "
-                     "at the image centre)"},
+                     "at the image centre)", NULL},
   [FMI_SYN_BASELINE_X] = {"baseline-x", FM_OPTION_DOUBLE, "1", "[-1e9, 1e9]",
-                          "X of camera 2's centre in camera 1's frame"},
+                          "X of camera 2's centre in camera 1's frame", NULL},
   [FMI_SYN_BASELINE_Y] = {"baseline-y", FM_OPTION_DOUBLE, "0.1", "[-1e9, 1e9]",
-                          "Y of camera 2's centre in camera 1's frame"},
+                          "Y of camera 2's centre in camera 1's frame", NULL},
   [FMI_SYN_BASELINE_Z] = {"baseline-z", FM_OPTION_DOUBLE, "0.2", "[-1e9, 1e9]",
-                          "Z of camera 2's centre in camera 1's frame"},
+                          "Z of camera 2's centre in camera 1's frame", NULL},
   [FMI_SYN_PAN] = {"pan", FM_OPTION_DOUBLE, "-8", "[-180, 180]",
                    "rotation of camera 2 about its Y axis, degrees (positive "
-                   "turns it towards +X)"},
+                   "turns it towards +X)", NULL},
   [FMI_SYN_TILT] = {"tilt", FM_OPTION_DOUBLE, "2", "[-180, 180]",
-                    "rotation of camera 2 about its X axis, degrees"},
+                    "rotation of camera 2 about its X axis, degrees", NULL},
   [FMI_SYN_ROLL] = {"roll", FM_OPTION_DOUBLE, "3", "[-180, 180]",
-                    "rotation of camera 2 about its optical axis, degrees"},
+                    "rotation of camera 2 about its optical axis, degrees",
+    NULL},
   [FMI_SYN_DEPTH_MIN] = {"depth-min", FM_OPTION_DOUBLE, "4", "[1e-9, 1e9]",
-                         "nearest depth of the scene points from camera 1"},
+                         "nearest depth of the scene points from camera 1",
+    NULL},
   [FMI_SYN_DEPTH_MAX] = {"depth-max", FM_OPTION_DOUBLE, "8", "[1e-9, 1e9]",
-                         "farthest depth of the scene points from camera 1"},
+                         "farthest depth of the scene points from camera 1",
+    NULL},
   [FMI_SYN_PROJECTION] = {
     "projection", FM_OPTION_CHOICE, "perspective",
     "perspective|weak-perspective|orthographic",
@@ -205,7 +210,7 @@ static const fmi_option_def synth_options[FMI_SYN_COUNT] = {
     "over the depth of the scene's centre, (depth-min + depth-max) / 2 from "
     "camera 1, in its own frame); or orthographic (both cameras scale by "
     "focal over that depth of camera 1). The affine models make the affine "
-    "F of Sect. 5.3"},
+    "F of Sect. 5.3", NULL},
 };
 
 const fmi_option_def *fmi_options_table(fm_option_table table, size_t *count)

@@ -35,6 +35,13 @@ foreach(t fuzz_matches fuzz_covariances)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/cli)
   target_link_libraries(${t} PRIVATE fm_cli_common)
 endforeach()
+# fuzz_covariances compiles fmatrix.c in (its main renamed): the tool's
+# other sources come along.
+get_target_property(fm_fmatrix_sources fmatrix_tool SOURCES)
+list(FILTER fm_fmatrix_sources EXCLUDE REGEX "fmatrix\\.c$")
+list(TRANSFORM fm_fmatrix_sources PREPEND ${PROJECT_SOURCE_DIR}/cli/)
+target_sources(fuzz_covariances PRIVATE ${fm_fmatrix_sources})
+target_link_libraries(fuzz_covariances PRIVATE Threads::Threads)
 foreach(t fuzz_options fuzz_estimate fuzz_geometry)
   target_link_libraries(${t} PRIVATE fmatrix_static)
 endforeach()

@@ -261,3 +261,17 @@ fm_status fm_result_epipolar_band(const fm_result *self, int image,
     memcpy(cov_l, cov, sizeof cov);
   return FM_OK;
 }
+
+const char *fm_epipole_status_name(fm_epipole_status status)
+{
+  switch (status) {
+  case FM_EPIPOLE_FINITE:
+    return "finite";
+  case FM_EPIPOLE_NEAR_INFINITY:
+    return "near-infinity";
+  case FM_EPIPOLE_AT_INFINITY:
+    return "at-infinity";
+  default:
+    return "none";
+  }
+}

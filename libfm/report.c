@@ -160,20 +160,6 @@ static void gric(const report *rep, const fm_result *r)
   end(rep);
 }
 
-const char *fm_epipole_status_name(fm_epipole_status status)
-{
-  switch (status) {
-  case FM_EPIPOLE_FINITE:
-    return "finite";
-  case FM_EPIPOLE_NEAR_INFINITY:
-    return "near-infinity";
-  case FM_EPIPOLE_AT_INFINITY:
-    return "at-infinity";
-  default:
-    return "none";
-  }
-}
-
 static void null_field(const report *rep, const char *name)
 {
   emit(rep, FM_REPORT_NULL, name, NULL, 0, 0, NULL);

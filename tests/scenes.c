@@ -81,3 +81,14 @@ double truth_error(const double F[9], const scene *clean)
   }
   return sqrt(sum / (double)clean->n);
 }
+
+void scene_project(const double P[12], const double X[3], double x[2])
+{
+  double h[3];
+  int i;
+  for (i = 0; i < 3; i++)
+    h[i] = P[4 * i] * X[0] + P[4 * i + 1] * X[1] + P[4 * i + 2] * X[2] +
+           P[4 * i + 3];
+  x[0] = h[0] / h[2];
+  x[1] = h[1] / h[2];
+}

@@ -32,6 +32,8 @@ double F_distance(const double A[9], const double B[9]);
 fm_status estimate_with(const char *method, const char *norm, size_t n,
                         const double *x1, const double *x2, fm_result **r);
 
+/* The pixel x of scene point X (camera 1's frame) under the camera P. */
+void scene_project(const double P[12], const double X[3], double x[2]);
 /* RMS symmetric epipolar distance, under F, of the noise-free matches of
  * a scene: the error of an estimate in pixels. */
 double truth_error(const double F[9], const scene *clean);

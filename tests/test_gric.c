@@ -15,18 +15,6 @@ typedef struct matches {
   double x1[2 * MAX_MATCHES], x2[2 * MAX_MATCHES];
 } matches;
 
-/* The pixel of scene point X (camera 1's frame) under P. */
-static void project(const double P[12], const double X[3], double x[2])
-{
-  double p[3];
-  int r;
-  for (r = 0; r < 3; r++)
-    p[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] + P[4 * r + 2] * X[2] +
-           P[4 * r + 3];
-  x[0] = p[0] / p[2];
-  x[1] = p[1] / p[2];
-}
-
 /* n matches of fmsynth's default cameras: the first `on_plane` on the
  * fronto-parallel plane at depth 6, the others at depths uniform in
  * [4, 8], with Gaussian noise sigma. Points are drawn through random
@@ -50,8 +38,8 @@ static void plane_and_parallax(size_t n, size_t on_plane, double sigma,
     X[0] = (u - 320) * depth / 800;
     X[1] = (v - 240) * depth / 800;
     X[2] = depth;
-    project(P1, X, y1);
-    project(P2, X, y2);
+    scene_project(P1, X, y1);
+    scene_project(P2, X, y2);
     if (!(y2[0] >= 0 && y2[0] <= 640 && y2[1] >= 0 && y2[1] <= 480))
       continue;
     for (k = 0; k < 2; k++) {

@@ -316,17 +316,6 @@ static void test_breakdown_warning(void)
 
 /* ---- a dominant plane (plane plus parallax) -------------------------------- */
 
-static void project(const double P[12], const double X[3], double x[2])
-{
-  double h[3];
-  int i;
-  for (i = 0; i < 3; i++)
-    h[i] = P[4 * i] * X[0] + P[4 * i + 1] * X[1] + P[4 * i + 2] * X[2] +
-           P[4 * i + 3];
-  x[0] = h[0] / h[2];
-  x[1] = h[1] / h[2];
-}
-
 /* Matches of N points, 80 % on the plane Z = 6 + 0.2 X with noise
  * plane_sigma px, the rest off it with noise off_sigma px, and every fifth
  * plane point (index 5k + 1) an outlier; clean keeps the noise-free
@@ -350,8 +339,8 @@ static void plane_scene(long long seed, double plane_sigma, double off_sigma)
       X[0] *= depth / 6;
       X[1] *= depth / 6;
     }
-    project(clean.P1, X, &clean.x1[2 * i]);
-    project(clean.P2, X, &clean.x2[2 * i]);
+    scene_project(clean.P1, X, &clean.x1[2 * i]);
+    scene_project(clean.P2, X, &clean.x2[2 * i]);
     for (k = 0; k < 2; k++) {
       noisy.x1[2 * i + k] = clean.x1[2 * i + k] +
                             sigma * fmi_rng_gaussian(&rng);

@@ -49,11 +49,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     lambda = read_lambda(prhs[2]);
   status = fm_cameras_from_F(F, v, lambda, P1, P2);
   if (status == FM_OK && nrhs == 5) {
-    size_t n1, n2;
-    double *x1 = fmx_points(prhs[3], "x1", &n1);
-    double *x2 = fmx_points(prhs[4], "x2", &n2);
-    if (n1 != n2)
-      fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+    double *x1, *x2;
+    size_t n1 = fmx_matches(prhs[3], prhs[4], &x1, &x2);
     status = fm_cameras_orient(P1, P2, n1, x1, x2);
     if (status == FM_ENONFINITE) {
       fmx_status_error(&err, status, "x1 and x2 must be finite");

@@ -7,16 +7,13 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
   double F[9], *x1, *x2;
   char kind[32] = "symmetric";
-  size_t n1, n2;
+  size_t n1;
   fm_distance found;
   fmx_error err;
   fm_status status;
   fmx_check_nargs(fn, nrhs, 3, 4, nlhs, 1, "d = fm_distances (F, x1, x2, kind)");
   fmx_matrix(prhs[0], "F", 3, 3, F);
-  x1 = fmx_points(prhs[1], "x1", &n1);
-  x2 = fmx_points(prhs[2], "x2", &n2);
-  if (n1 != n2)
-    fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  n1 = fmx_matches(prhs[1], prhs[2], &x1, &x2);
   if (nrhs > 3)
     fmx_string(prhs[3], "kind", kind, sizeof kind);
   if (fm_distance_from_name(kind, &found) != FM_OK)

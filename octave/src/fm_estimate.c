@@ -131,7 +131,7 @@ static mxArray *info_struct(const fm_result *r)
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-  size_t n1, n2, nc1, nc2;
+  size_t n1, nc1, nc2;
   double *x1, *x2, *cov1 = NULL, *cov2 = NULL, F[9];
   int first_option = 2;
   fm_estimator *e;
@@ -142,10 +142,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
   fmx_check_nargs(fn, nrhs, 2, -1, nlhs, 3,
                   "[F, inliers, info] = fm_estimate (x1, x2, [C1, C2,] "
                   "name, value, ...)");
-  x1 = fmx_points(prhs[0], "x1", &n1);
-  x2 = fmx_points(prhs[1], "x2", &n2);
-  if (n1 != n2)
-    fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  n1 = fmx_matches(prhs[0], prhs[1], &x1, &x2);
   if (nrhs >= 4 && !mxIsChar(prhs[2])) {
     /* Per-match covariances, n x 3 (var_x, cov_xy, var_y) per image. */
     cov1 = fmx_rows(prhs[2], "C1", 3, &nc1);

@@ -136,6 +136,17 @@ double *fmx_points(const mxArray *a, const char *name, size_t *n)
   return fmx_rows(a, name, 2, n);
 }
 
+size_t fmx_matches(const mxArray *a1, const mxArray *a2, double **x1,
+                   double **x2)
+{
+  size_t n1, n2;
+  *x1 = fmx_points(a1, "x1", &n1);
+  *x2 = fmx_points(a2, "x2", &n2);
+  if (n1 != n2)
+    fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  return n1;
+}
+
 void fmx_matrix(const mxArray *a, const char *name,
                 size_t rows, size_t cols, double *out)
 {

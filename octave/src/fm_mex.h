@@ -35,6 +35,10 @@ void fmx_check_nargs(const char *fn, int nrhs, int min, int max, int nlhs,
  * pass: the library reports them. */
 double *fmx_points(const mxArray *a, const char *name,
                    size_t *n);
+/* Two such matrices of matched points, x1 and x2, with as many rows each
+ * (fmatrix:sizeMismatch otherwise); returns that number. */
+size_t fmx_matches(const mxArray *a1, const mxArray *a2, double **x1,
+                   double **x2);
 /* The same for an n x cols matrix (cols 1..8). */
 double *fmx_rows(const mxArray *a, const char *name, size_t cols, size_t *n);
 /* A real double matrix of the given size, copied row-major into out. */

@@ -23,17 +23,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
   unsigned char *flags;
   char name[32] = "optimal";
   fm_triangulation method;
-  size_t n1, n2, i;
+  size_t n1, i;
   fmx_error err;
   fm_status status;
   fmx_check_nargs(fn, nrhs, 4, 5, nlhs, 3,
                   "[X, err, flags] = fm_triangulate (P1, P2, x1, x2, method)");
   fmx_matrix(prhs[0], "P1", 3, 4, P1);
   fmx_matrix(prhs[1], "P2", 3, 4, P2);
-  x1 = fmx_points(prhs[2], "x1", &n1);
-  x2 = fmx_points(prhs[3], "x2", &n2);
-  if (n1 != n2)
-    fmx_fail("sizeMismatch", "x1 has %zu rows but x2 has %zu", n1, n2);
+  n1 = fmx_matches(prhs[2], prhs[3], &x1, &x2);
   if (nrhs > 4)
     fmx_string(prhs[4], "method", name, sizeof name);
   if (fm_triangulation_from_name(name, &method) != FM_OK)

@@ -486,9 +486,7 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
   }
   if (status == FM_OK)
     status = fmi_uncertainty_compute(self, r);
-  if (status == FM_OK && fmi_gric_diagnose(r, &est,
-                           (uint64_t)self->options[FMI_EST_SEED].integer) !=
-                           FM_OK) {
+  if (status == FM_OK && fmi_gric_diagnose(r, &est) != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     status = FM_ENOMEM;
   }

@@ -106,7 +106,10 @@ static double homography_gric(const fmi_matches *sub, const double H[9],
  * 70 % with probability 0.99: log(0.01) / log(1 - 0.7^4). */
 #define FMI_GRIC_PLANE_SAMPLES 17
 
-/* The stream of the subset's draws, apart from the planes'. */
+/* The seed of the diagnosis' draws (not option seed, which only the
+ * sampling methods read), and the stream of the subset's, apart from the
+ * planes'. */
+#define FMI_GRIC_SEED UINT64_C(0x4752494300000000)
 #define FMI_GRIC_SUBSET_STREAM UINT64_C(0x4753000000000000)
 
 /* At most FMI_GRIC_FIT_MATCHES matches of sub drawn at random (a partial
@@ -226,9 +229,9 @@ static void inlier_matches(const fmi_matches *m, const fm_result *r,
   sub->x1 = sub->x2 = NULL; /* not those of the inliers: unused */
 }
 
-fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
-                            uint64_t seed)
+fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est)
 {
+  const uint64_t seed = FMI_GRIC_SEED;
   fmi_matches m, sub;
   double Fu[9], *work;
   size_t *pool;

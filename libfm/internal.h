@@ -844,10 +844,10 @@ int fmi_dominant_homography(const fmi_matches *m, double threshold,
  * homography of the same matches by GRIC (Torr 1997): r->gric_F,
  * r->gric_H and r->gric_sigma, NaN when they cannot be compared (fewer
  * than 8 inliers, no homography through them, an implausible noise
- * level); a warning in r when the homography wins. FM_ENOMEM is the only
- * failure. */
-fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est,
-                            uint64_t seed);
+ * level); a warning in r when the homography wins. Its sampling has
+ * streams of its own, whatever option seed: the diagnosis of the same
+ * inliers is the same for every method. FM_ENOMEM is the only failure. */
+fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est);
 
 /* ---- comparing two F (fdiff.c), Sect. 4.1 -------------------------------- */
 

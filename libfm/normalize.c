@@ -64,7 +64,7 @@ void fmi_point_stats_compute(size_t n, const double *x, fmi_point_stats *st)
     sxx += dx * dx;
     sxy += dx * dy;
     syy += dy * dy;
-    dist += hypot(dx, dy);
+    dist += sqrt(dx * dx + dy * dy); /* |dx|, |dy| <= 1: no overflow */
   }
   st->scatter[0] = sxx / (double)n;
   st->scatter[1] = sxy / (double)n;

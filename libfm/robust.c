@@ -639,6 +639,11 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
                            scratch, best, best_mask, sigma);
   if (winner == FM_ENOMEM)
     return winner;
+  /* A plane can have misled the sampling only when it holds half of the
+   * search's support; the best fit, which takes in every match of a real
+   * scene plane, counts its dominant plane's. */
+  if (best->loglik > -HUGE_VAL && 2 * best->on_plane < rep.best.support)
+    return winner;
   other = plane_parallax(self, m, fmax(tau, FMI_NOISE_SIGMAS * *sigma),
                          rep.best.support / 2, rep.drawn, scratch, &plane);
   if (other == FM_OK && plane.score < HUGE_VAL)

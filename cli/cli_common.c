@@ -340,6 +340,10 @@ int cli_value_option(const char *prog, const char *name, const char *what,
   if (strncmp(arg, "--", 2) != 0 || strncmp(arg + 2, name, len) != 0 ||
       (arg[2 + len] != '\0' && arg[2 + len] != '='))
     return 0;
+  if (*value) {
+    cli_error(prog, "option --%s given twice", name);
+    return -1;
+  }
   if (arg[2 + len] == '=')
     *value = arg + 3 + len;
   else

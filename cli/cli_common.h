@@ -91,8 +91,9 @@ int cli_check_options_read(const char *prog, const fm_estimator *e,
 
 /* If argv[*i] is "--NAME VALUE" or "--NAME=VALUE", stores VALUE in *value,
  * advances *i past it and returns 1. Returns 0 when argv[*i] is another
- * argument, and -1 (after printing "option --NAME needs WHAT") for a missing
- * or empty value. */
+ * argument, and -1 (after printing an error) for a missing or empty value,
+ * or when *value was not NULL: a file option given twice would silently
+ * drop one of its files. */
 int cli_value_option(const char *prog, const char *name, const char *what,
                      int argc, char **argv, int *i, const char **value);
 

@@ -47,14 +47,16 @@ typedef struct run_options {
   int json;
 } run_options;
 
-/* A positive finite number of pixels. */
+/* A positive finite number of pixels, in decimal notation (strtod would
+ * also take leading blanks, hexadecimal, "inf" and "nan"). */
 static int parse_size(const char *name, const char *text, double *v)
 {
   char *end;
   errno = 0;
   *v = strtod(text, &end);
   if (end == text || *end != '\0' || errno == ERANGE || !isfinite(*v) ||
-      !(*v > 0)) {
+      !(*v > 0) || strspn(text, "0123456789.eE+-") != strlen(text) ||
+      !strchr("0123456789.", text[0])) {
     cli_error(prog, "option --%s needs a positive number of pixels, not '%s'",
               name, text);
     return 0;
@@ -85,7 +87,7 @@ static int value_option(int argc, char **argv, int *i, run_options *opts)
   static const char *const sizes[4] = {"width", "height", "width2",
                                        "height2"};
   double *targets[4];
-  const char *value;
+  const char *value = NULL;
   int k, got;
   targets[0] = &opts->size1[0];
   targets[1] = &opts->size1[1];

@@ -105,7 +105,9 @@ FM_API fm_status fm_triangulation_from_name(const char *name,
  * front of both cameras at a finite distance. Failures: FM_EINVAL (NULL
  * pointers, unknown method), FM_ENONFINITE (a coordinate or camera entry
  * NaN or infinite), FM_EDEGENERATE (a camera of rank below 3, or both
- * centres the same: no epipolar geometry), FM_ENOMEM. n = 0 is FM_OK. */
+ * centres the same: no epipolar geometry), FM_ENUMERIC (the linear system
+ * of a point could not be solved, or gave no finite point). n = 0 is
+ * FM_OK. */
 FM_API fm_status fm_triangulate(const double P1[12], const double P2[12],
                                 fm_triangulation method, size_t n,
                                 const double *x1, const double *x2, double *X,

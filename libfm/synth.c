@@ -150,10 +150,17 @@ fm_status fm_synth_cameras(fm_synth *self, double P1[12], double P2[12],
   }
   status = fm_from_projections(Q1, Q2, G);
   if (status != FM_OK) {
-    fmi_message_set(self->message, kind == FMI_PROJ_PERSPECTIVE
-                    ? "the camera centres coincide: set a non-zero baseline"
-                    : "the affine cameras share their viewing direction: "
-                      "rotate camera 2 (pan or tilt)");
+    if (kind != FMI_PROJ_PERSPECTIVE)
+      fmi_message_set(self->message, "the affine cameras share their "
+                      "viewing direction: rotate camera 2 (pan or tilt)");
+    else if (C2[0] == 0 && C2[1] == 0 && C2[2] == 0)
+      fmi_message_set(self->message, "the camera centres coincide: set a "
+                      "non-zero baseline");
+    else /* a focal length so small that the cameras are singular */
+      fmi_message_set(self->message, "the cameras do not determine F to "
+                      "working precision (focal length %g px, baseline "
+                      "(%g, %g, %g)): use a larger focal length",
+                      opt(self, FMI_SYN_FOCAL), C2[0], C2[1], C2[2]);
     return status;
   }
   if (P1)

@@ -298,6 +298,7 @@ fmsynth)
   cmp -s a.txt b.txt || fail "same seed, different output"
   run "$fmsynth" --pan 180; expect_code 1; expect_err "do not overlap"
   run "$fmsynth" --baseline-x 0 --baseline-y 0 --baseline-z 0; expect_code 1; expect_err "camera centres coincide"
+  run "$fmsynth" --focal 1e-6; expect_code 1; expect_err "use a larger focal length"
   run "$fmsynth" --F /no/such/dir/F.txt; expect_code 4
   expect_err "fmsynth: error: /no/such/dir/F.txt: cannot write: No such file or directory"; expect_no_stdout ;;
 mask)
@@ -448,6 +449,7 @@ batch)
   fi
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
+  run "$fmatrix" --batch list.txt --batch list2.txt; expect_code 2; expect_err "option --batch given twice"; expect_no_stdout
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
   printf 'p1.txt\np1.txt\0junk\n' > nul.txt
   run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout
@@ -555,6 +557,9 @@ fdiff)
   run "$fdiff" a.txt b.txt; expect_code 2; expect_err "fdiff: error: the size of image 1 is needed"
   run "$fdiff" --width 640 --height 0 a.txt b.txt; expect_code 2; expect_err "--height needs a positive number"
   run "$fdiff" --width 640 --height 480 --samples 1.5 a.txt b.txt; expect_code 2; expect_err "--samples needs an integer"
+  for size in 0x10 ' 640' inf nan; do
+    run "$fdiff" --width "$size" --height 480 a.txt b.txt; expect_code 2; expect_err "--width needs a positive number"
+  done
   printf '1e-7 1e-6 1e-3\n5e-6 1e-6 -2e-2\n-3e-3 2e-2 1\n' > c.txt
   run "$fdiff" --width 1.7e308 --height 1.7e308 a.txt c.txt; expect_code 2; expect_err "the image sizes are too large"; expect_no_stdout
   run "$fdiff" --width 640 --height 480 --seed -1 a.txt b.txt; expect_code 2; expect_err "--seed needs an integer"

@@ -331,29 +331,24 @@ static fm_status run_linear(fm_estimator *self, fm_result *r,
   return FM_OK;
 }
 
-/* A result holding copies of the n matches and the options of self, not
- * yet computed. */
+/* A result on the n matches and with the options of self, not yet
+ * computed. It reads the caller's arrays until keep_inputs copies them:
+ * the copies are made last, once the estimate's buffers are freed, so
+ * that they do not add to its peak memory. */
 static fm_result *new_result(const fm_estimator *self, size_t n,
                              const double *x1, const double *x2)
 {
-  size_t count, bytes = 2 * n * sizeof(double);
+  size_t count;
   const fmi_option_def *defs = fmi_options_table(FM_TABLE_ESTIMATOR, &count);
   fm_result *r;
-  if (n > SIZE_MAX / (2 * sizeof(double)))
+  if (n > SIZE_MAX / (3 * sizeof(double)))
     return NULL; /* reported as out of memory */
   r = calloc(1, sizeof *r);
   if (!r)
     return NULL;
-  r->x1 = malloc(bytes ? bytes : 1);
-  r->x2 = malloc(bytes ? bytes : 1);
-  if (!r->x1 || !r->x2) {
-    fm_result_free(r);
-    return NULL;
-  }
-  if (n > 0) {
-    memcpy(r->x1, x1, bytes);
-    memcpy(r->x2, x2, bytes);
-  }
+  /* Only read (never written) until keep_inputs replaces them. */
+  r->x1 = (double *)x1;
+  r->x2 = (double *)x2;
   r->n = n;
   memcpy(r->options, self->options, sizeof r->options);
   r->method = (int)self->options[FMI_EST_METHOD].integer;
@@ -416,19 +411,39 @@ static fm_status check_covariances(fm_estimator *self, const fm_result *r,
   return FM_OK;
 }
 
-static fm_status copy_covariances(fm_result *r, const double *cov1,
-                                  const double *cov2)
+/* A copy of the n x columns doubles of *values in place of them (NULL
+ * stays NULL); 0 when out of memory, *values then NULL. */
+static int keep_copy(double **values, size_t n, int columns)
 {
-  size_t bytes = 3 * r->n * sizeof(double);
-  if (!cov1)
-    return FM_OK;
-  r->cov1 = malloc(bytes ? bytes : 1);
-  r->cov2 = malloc(bytes ? bytes : 1);
-  if (!r->cov1 || !r->cov2)
-    return FM_ENOMEM;
-  memcpy(r->cov1, cov1, bytes);
-  memcpy(r->cov2, cov2, bytes);
-  return FM_OK;
+  size_t bytes = (size_t)columns * n * sizeof(double);
+  const double *given = *values;
+  if (!given)
+    return 1;
+  *values = malloc(bytes ? bytes : 1);
+  if (!*values)
+    return 0;
+  if (bytes)
+    memcpy(*values, given, bytes);
+  return 1;
+}
+
+/* The result's own copies of the caller's matches and covariances, which
+ * it read until now. */
+static fm_status keep_inputs(fm_result *r)
+{
+  int ok = keep_copy(&r->x1, r->n, 2);
+  ok = keep_copy(&r->x2, r->n, 2) && ok;
+  ok = keep_copy(&r->cov1, r->n, 3) && ok;
+  ok = keep_copy(&r->cov2, r->n, 3) && ok;
+  return ok ? FM_OK : FM_ENOMEM;
+}
+
+/* Frees a result that still reads the caller's arrays. */
+static void free_borrowing(fm_result *r)
+{
+  if (r)
+    r->x1 = r->x2 = r->cov1 = r->cov2 = NULL;
+  fm_result_free(r);
 }
 
 /* fm_estimate_weighted on self, a private copy of the caller's estimator:
@@ -446,15 +461,14 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
     return FM_EINVAL;
   }
   r = new_result(self, n, x1, x2);
-  if (!r || (n > SIZE_MAX / (3 * sizeof(double)))) {
-    fm_result_free(r);
+  if (!r) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
   status = check_covariances(self, r, cov1, cov2);
-  if (status == FM_OK && copy_covariances(r, cov1, cov2) != FM_OK) {
-    fmi_message_set(self->message, "out of memory");
-    status = FM_ENOMEM;
+  if (status == FM_OK && cov1) {
+    r->cov1 = (double *)cov1; /* read only, as the matches */
+    r->cov2 = (double *)cov2;
   }
   if (status == FM_OK)
     status = check_matches(self, r, &st1, &st2);
@@ -491,8 +505,13 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
     status = FM_ENOMEM;
   }
   if (status != FM_OK) {
-    fm_result_free(r);
+    free_borrowing(r);
     return status;
+  }
+  if (keep_inputs(r) != FM_OK) {
+    fm_result_free(r); /* its copies, NULL or made */
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
   }
   *result = r;
   return FM_OK;

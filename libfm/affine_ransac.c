@@ -45,7 +45,9 @@ static int affine_sample(const fmi_matches *m, const size_t *idx,
   double A[8][9];
   int pivot[8], r, col, free_col = 8;
   for (r = 0; r < FMI_AFFINE_SAMPLE; r++) {
-    fmi_design_row(&m->u1[2 * idx[r]], &m->u2[2 * idx[r]], A[r]);
+    double u1[2], u2[2];
+    fmi_match_u(m, idx[r], u1, u2);
+    fmi_design_row(u1, u2, A[r]);
     memset(A[4 + r], 0, sizeof A[4 + r]);
     A[4 + r][zero_entries[r]] = 1;
   }
@@ -273,6 +275,5 @@ fm_status fmi_affine_robust(fm_estimator *self, fm_result *r,
     r->count = 1;
     memcpy(r->F[0], F, sizeof F);
   }
-  free(m.u1);
   return status;
 }

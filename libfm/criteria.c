@@ -23,8 +23,9 @@ static void covariances(const fmi_problem *pb, size_t i, double c1[3],
                         double c2[3])
 {
   if (pb->cov1) {
-    memcpy(c1, &pb->cov1[3 * i], 3 * sizeof *c1);
-    memcpy(c2, &pb->cov2[3 * i], 3 * sizeof *c2);
+    size_t j = fmi_problem_match(pb, i);
+    memcpy(c1, &pb->cov1[3 * j], 3 * sizeof *c1);
+    memcpy(c2, &pb->cov2[3 * j], 3 * sizeof *c2);
   } else {
     c1[0] = c1[2] = pb->var1;
     c2[0] = c2[2] = pb->var2;
@@ -62,9 +63,9 @@ static void ratio_gradient(const double x1h[3], const double x2h[3], double r,
 int fmi_criterion_residuals(const fmi_problem *pb, const double F[9], size_t i,
                             double res[2], double grad[18])
 {
-  const double x1h[3] = {pb->x1[2 * i], pb->x1[2 * i + 1], 1};
-  const double x2h[3] = {pb->x2[2 * i], pb->x2[2 * i + 1], 1};
-  double c1[3], c2[3], h[2], g[2], lh[2], lg[2], qh, qg, r;
+  double x1h[3], x2h[3], c1[3], c2[3], h[2], g[2], lh[2], lg[2], qh, qg, r;
+  fmi_problem_points(pb, i, x1h, x2h);
+  x1h[2] = x2h[2] = 1;
   covariances(pb, i, c1, c2);
   if (pb->criterion == FMI_CRIT_REPROJECTION) {
     const double x[4] = {x1h[0], x1h[1], x2h[0], x2h[1]};
@@ -120,8 +121,8 @@ int fmi_criterion_residuals(const fmi_problem *pb, const double F[9], size_t i,
 
 double fmi_epipolar_weight(const fmi_problem *pb, const double F[9], size_t i)
 {
-  const double *x1 = &pb->x1[2 * i], *x2 = &pb->x2[2 * i];
-  double c1[3], c2[3], h[2], g[2], lv[2], qh, qg;
+  double x1[2], x2[2], c1[3], c2[3], h[2], g[2], lv[2], qh, qg;
+  fmi_problem_points(pb, i, x1, x2);
   covariances(pb, i, c1, c2);
   h[0] = F[0] * x2[0] + F[3] * x2[1] + F[6];
   h[1] = F[1] * x2[0] + F[4] * x2[1] + F[7];

@@ -489,7 +489,7 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
   } else if (status == FM_OK) {
     status = run_linear(self, r, &st1, &st2, &est);
     if (status == FM_OK && r->method == FMI_METHOD_NONLINEAR)
-      status = fmi_refine_result(self, r, &st1, &st2, &est);
+      status = fmi_refine_result(self, r, NULL, &st1, &st2, &est);
     if (status == FM_OK && r->method == FMI_METHOD_M_ESTIMATOR)
       status = fmi_m_estimate(self, r, &est);
   }

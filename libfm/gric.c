@@ -36,10 +36,10 @@
 static double homography_sampson2(const fmi_matches *m, const double H[9],
                                   size_t i)
 {
-  const double *p = &m->u1[2 * i], *q = &m->u2[2 * i];
-  double w = H[6] * p[0] + H[7] * p[1] + H[8];
-  double e[2], J[2][4], A[3], det;
+  double p[2], q[2], w, e[2], J[2][4], A[3], det;
   int r;
+  fmi_match_u(m, i, p, q);
+  w = H[6] * p[0] + H[7] * p[1] + H[8];
   e[0] = q[0] * w - (H[0] * p[0] + H[1] * p[1] + H[2]);
   e[1] = q[1] * w - (H[3] * p[0] + H[4] * p[1] + H[5]);
   for (r = 0; r < 2; r++) {
@@ -59,38 +59,60 @@ static double homography_sampson2(const fmi_matches *m, const double H[9],
          det;
 }
 
-/* The GRIC of a model of manifold dimension d and k parameters from the
- * n squared distances e2 and the noise level sigma. */
-static double gric(size_t n, const double *e2, double sigma, double d,
-                   double k)
+/* The inliers of the estimate: the matches flagged in mask, every one
+ * when mask is NULL. */
+static int is_inlier(const unsigned char *mask, size_t i)
 {
-  double sum = 0, cap = FMI_GRIC_LAMBDA3 * (FMI_GRIC_R - d);
-  size_t i;
-  for (i = 0; i < n; i++)
-    sum += fmin(e2[i] / (sigma * sigma), cap);
+  return !mask || mask[i];
+}
+
+/* GRIC's robust cost of a match at squared distance e2, noise sigma, on
+ * a manifold of dimension d. */
+static double gric_term(double e2, double sigma, double d)
+{
+  return fmin(e2 / (sigma * sigma), FMI_GRIC_LAMBDA3 * (FMI_GRIC_R - d));
+}
+
+/* The GRIC of a model of manifold dimension d and k parameters from the
+ * sum of the n matches' gric_term. */
+static double gric(size_t n, double sum, double d, double k)
+{
   return sum + log(FMI_GRIC_R) * d * (double)n +
          log(FMI_GRIC_R * (double)n) * k;
 }
 
 /* The robust standard deviation of signed residuals whose squares are
- * e2[0..n-1] (n > 7), eq. (29)'s rule with p = 7; at least floor. */
-static double robust_sigma(size_t n, const double *e2, double *scratch,
-                           double floor)
+ * e2[0..n-1] (n > 7, reordered), eq. (29)'s rule with p = 7; at least
+ * floor. */
+static double robust_sigma(size_t n, double *e2, double floor)
 {
-  double median;
-  memcpy(scratch, e2, n * sizeof *scratch);
-  median = sqrt(fmi_select(scratch, n, n / 2));
+  double median = sqrt(fmi_select(e2, n, n / 2));
   return fmax(1.4826 * (1 + 5.0 / (double)(n - 7)) * median, floor);
 }
 
-/* The GRIC of homography H over the k matches of sub; eH: k doubles. */
-static double homography_gric(const fmi_matches *sub, const double H[9],
-                              double sigma, double *eH)
+/* The GRIC of F (normalised coordinates) over the count inliers of m. */
+static double F_gric(const fmi_matches *m, const unsigned char *mask,
+                     size_t count, const double F[9], double sigma)
 {
+  double sum = 0;
   size_t i;
-  for (i = 0; i < sub->n; i++)
-    eH[i] = homography_sampson2(sub, H, i);
-  return gric(sub->n, eH, sigma, 2, 8);
+  for (i = 0; i < m->n; i++)
+    if (is_inlier(mask, i))
+      sum += gric_term(fmi_match_residual(FMI_RES_SAMPSON, m, F, i), sigma,
+                       3);
+  return gric(count, sum, 3, 7);
+}
+
+/* The GRIC of homography H over the count inliers of m. */
+static double homography_gric(const fmi_matches *m, const unsigned char *mask,
+                              size_t count, const double H[9], double sigma)
+{
+  double sum = 0;
+  size_t i;
+  for (i = 0; i < m->n; i++)
+    if (is_inlier(mask, i))
+      sum += gric_term(homography_sampson2(m, H, i), sigma, 2);
+  return gric(count, sum, 2, 8);
 }
 
 /* The homographies are fitted to at most this many matches, evenly spread
@@ -112,129 +134,118 @@ static double homography_gric(const fmi_matches *sub, const double H[9],
 #define FMI_GRIC_SEED UINT64_C(0x4752494300000000)
 #define FMI_GRIC_SUBSET_STREAM UINT64_C(0x4753000000000000)
 
-/* At most FMI_GRIC_FIT_MATCHES matches of sub drawn at random (a partial
- * Fisher-Yates shuffle of pool, n indices of room, from the streams of
- * seed; every match when there are no more) into few, their coordinates
- * in buffer (4 FMI_GRIC_FIT_MATCHES doubles). Random rather than every
- * k-th: matches in a structured order (a plane's, then the rest's) would
- * otherwise give a biased subset. */
-static void random_subset(const fmi_matches *sub, uint64_t seed,
-                          size_t *pool, double *buffer, fmi_matches *few)
+/* At most FMI_GRIC_FIT_MATCHES of the count inliers of m drawn at random
+ * (a partial Fisher-Yates shuffle of their indices in pool, n of room,
+ * from the streams of seed; every inlier when there are no more) into
+ * few, their pixel coordinates in buffer (4 FMI_GRIC_FIT_MATCHES
+ * doubles). Random rather than every k-th: matches in a structured order
+ * (a plane's, then the rest's) would otherwise give a biased subset. */
+static void random_subset(const fmi_matches *m, const unsigned char *mask,
+                          size_t count, uint64_t seed, size_t *pool,
+                          double *buffer, fmi_matches *few)
 {
-  size_t i, k, count = sub->n < FMI_GRIC_FIT_MATCHES ? sub->n
-                                                      : FMI_GRIC_FIT_MATCHES;
+  size_t i, k = 0, drawn = count < FMI_GRIC_FIT_MATCHES ? count
+                                                        : FMI_GRIC_FIT_MATCHES;
+  double *x1 = buffer, *x2 = buffer + 2 * FMI_GRIC_FIT_MATCHES;
   fmi_rng rng;
   fmi_rng_init(&rng, seed, FMI_GRIC_SUBSET_STREAM);
-  for (i = 0; i < sub->n; i++)
-    pool[i] = i;
-  *few = *sub;
-  few->u1 = buffer;
-  few->u2 = buffer + 2 * FMI_GRIC_FIT_MATCHES;
-  for (k = 0; k < count; k++) {
+  for (i = 0; i < m->n; i++)
+    if (is_inlier(mask, i))
+      pool[k++] = i;
+  for (k = 0; k < drawn; k++) {
     size_t j = k, t;
-    if (count < sub->n) {
-      j = k + (size_t)(fmi_rng_uniform(&rng) * (double)(sub->n - k));
-      j = j < sub->n ? j : sub->n - 1;
+    if (drawn < count) {
+      j = k + (size_t)(fmi_rng_uniform(&rng) * (double)(count - k));
+      j = j < count ? j : count - 1;
     }
     t = pool[k];
     pool[k] = pool[j];
     pool[j] = t;
-    memcpy(&few->u1[2 * k], &sub->u1[2 * pool[k]], 2 * sizeof *buffer);
-    memcpy(&few->u2[2 * k], &sub->u2[2 * pool[k]], 2 * sizeof *buffer);
+    memcpy(&x1[2 * k], &m->x1[2 * pool[k]], 2 * sizeof *x1);
+    memcpy(&x2[2 * k], &m->x2[2 * pool[k]], 2 * sizeof *x2);
   }
-  few->n = count;
+  *few = *m; /* the normalisation of m */
+  few->x1 = x1;
+  few->x2 = x2;
+  few->n = drawn;
 }
 
-/* The best GRIC over sub of the homographies: the least-squares fit of
- * the subset few (a rotation, a single plane), its dominant plane (a plane
- * with a little parallax, whose off-plane matches are charged GRIC's cap),
- * and that plane's least-squares refits to the matches of sub within band
- * of it; HUGE_VAL when none is found. eH: n doubles, pool: n indices. */
-static double best_homography_gric(const fmi_matches *sub,
+/* The best GRIC over the count inliers of m of the homographies: the
+ * least-squares fit of the subset few (a rotation, a single plane), its
+ * dominant plane (a plane with a little parallax, whose off-plane matches
+ * are charged GRIC's cap), and that plane's least-squares refits to the
+ * inliers within band of it; HUGE_VAL when none is found. pool: n
+ * indices. */
+static double best_homography_gric(const fmi_matches *m,
+                                   const unsigned char *mask, size_t count,
                                    const fmi_matches *few, double sigma,
-                                   uint64_t seed, double *eH, size_t *pool)
+                                   uint64_t seed, size_t *pool)
 {
   /* The plane's members: image-2 transfer errors within the band of
    * GRIC's cap (Sampson distance 2 sigma, transfer about sqrt(2) times
    * more), widened by half. */
   const double band = 3 * sqrt(2.0) * sigma;
   double H[9], best = HUGE_VAL;
-  size_t i, held, count = 0;
+  size_t i, held, members;
   int round;
   for (i = 0; i < few->n; i++)
     pool[i] = i;
   if (fmi_fit_homography(few, pool, few->n, H))
-    best = homography_gric(sub, H, sigma, eH);
+    best = homography_gric(m, mask, count, H, sigma);
   if (!fmi_dominant_homography(few, band, FMI_GRIC_PLANE_SAMPLES, seed, 0,
                                pool, H, &held))
     return best;
-  best = fmin(best, homography_gric(sub, H, sigma, eH));
-  /* Two rounds of "members over every match, least squares over them":
+  best = fmin(best, homography_gric(m, mask, count, H, sigma));
+  /* Two rounds of "members over every inlier, least squares over them":
    * the plane found on the subset, made as good as the matches allow. */
   for (round = 0; round < 2; round++) {
-    for (i = 0, count = 0; i < sub->n; i++)
-      if (homography_sampson2(sub, H, i) < 0.5 * band * band)
-        pool[count++] = i;
-    if (count < 8 || !fmi_fit_homography(sub, pool, count, H))
+    for (i = 0, members = 0; i < m->n; i++)
+      if (is_inlier(mask, i) &&
+          homography_sampson2(m, H, i) < 0.5 * band * band)
+        pool[members++] = i;
+    if (members < 8 || !fmi_fit_homography(m, pool, members, H))
       break;
-    best = fmin(best, homography_gric(sub, H, sigma, eH));
+    best = fmin(best, homography_gric(m, mask, count, H, sigma));
   }
   return best;
 }
 
-/* The two scores over sub, the inliers of the estimate (normalised as m
- * is), F being Fu in their coordinates; work: 3 n + 4
- * FMI_GRIC_FIT_MATCHES doubles, pool: n indices. */
-static void compare_models(const fmi_matches *sub, const double Fu[9],
-                           uint64_t seed, double *work, size_t *pool,
-                           fm_result *r)
+/* The two scores over the count inliers of m (mask r->inliers), F being
+ * Fu in the coordinates of m; work: count + 4 FMI_GRIC_FIT_MATCHES
+ * doubles (their distances under F, the fits' subset), pool: n
+ * indices. */
+static void compare_models(const fmi_matches *m, size_t count,
+                           const double Fu[9], uint64_t seed, double *work,
+                           size_t *pool, fm_result *r)
 {
-  const size_t n = sub->n;
-  double *eF = work, *eH = work + n, *scratch = work + 2 * n, best;
+  const unsigned char *mask = r->inliers;
+  double *eF = work, best;
   fmi_matches few;
-  size_t i;
-  for (i = 0; i < n; i++)
-    eF[i] = fmi_match_residual(FMI_RES_SAMPSON, sub, Fu, i);
+  size_t i, k = 0;
+  for (i = 0; i < m->n; i++)
+    if (is_inlier(mask, i))
+      eF[k++] = fmi_match_residual(FMI_RES_SAMPSON, m, Fu, i);
   /* Noise below rounding would make every difference look significant. */
-  r->gric_sigma = robust_sigma(n, eF, scratch,
-                               1e-12 * fmi_matches_scale(sub));
+  r->gric_sigma = robust_sigma(count, eF, 1e-12 * fmi_matches_scale(m));
   /* Residuals beyond any feature matcher's noise are outliers the method
    * kept (a non-robust method on false matches): they tell nothing about
    * a plane. */
-  if (r->gric_sigma > FMI_IMPLAUSIBLE_NOISE * fmi_matches_scale(sub))
+  if (r->gric_sigma > FMI_IMPLAUSIBLE_NOISE * fmi_matches_scale(m))
     return;
-  r->gric_F = gric(n, eF, r->gric_sigma, 3, 7);
-  random_subset(sub, seed, pool, work + 3 * n, &few);
-  best = best_homography_gric(sub, &few, r->gric_sigma, seed, eH, pool);
+  r->gric_F = F_gric(m, mask, count, Fu, r->gric_sigma);
+  random_subset(m, mask, count, seed, pool, work + count, &few);
+  best = best_homography_gric(m, mask, count, &few, r->gric_sigma, seed,
+                              pool);
   /* No homography through them: no comparison (F it is). */
   r->gric_H = best < HUGE_VAL ? best : NAN;
-}
-
-/* The matches of m flagged in r->inliers (all without flags) into sub,
- * their coordinates in buffer (4 n doubles). */
-static void inlier_matches(const fmi_matches *m, const fm_result *r,
-                           double *buffer, fmi_matches *sub)
-{
-  size_t i, k = 0;
-  *sub = *m;
-  sub->u1 = buffer;
-  sub->u2 = buffer + 2 * m->n;
-  for (i = 0; i < m->n; i++)
-    if (!r->inliers || r->inliers[i]) {
-      memcpy(&sub->u1[2 * k], &m->u1[2 * i], 2 * sizeof *buffer);
-      memcpy(&sub->u2[2 * k], &m->u2[2 * i], 2 * sizeof *buffer);
-      k++;
-    }
-  sub->n = k;
-  sub->x1 = sub->x2 = NULL; /* not those of the inliers: unused */
 }
 
 fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est)
 {
   const uint64_t seed = FMI_GRIC_SEED;
-  fmi_matches m, sub;
+  fmi_matches m;
   double Fu[9], *work;
-  size_t *pool;
+  size_t *pool, count = fm_result_inlier_count(r);
   fm_status status;
   r->gric_F = r->gric_H = r->gric_sigma = NAN;
   if (r->n < 8)
@@ -245,18 +256,13 @@ fm_status fmi_gric_diagnose(fm_result *r, const fmi_normalized_F *est)
   if (status != FM_OK)
     return status;
   pool = malloc(r->n * sizeof *pool);
-  /* eF, eH and scratch, the fits' subset, the inliers' coordinates. */
-  work = malloc((7 * r->n + 4 * FMI_GRIC_FIT_MATCHES) * sizeof *work);
-  if (!pool || !work) {
+  work = malloc((count + 4 * FMI_GRIC_FIT_MATCHES) * sizeof *work);
+  if (!pool || !work)
     status = FM_ENOMEM;
-  } else if (fmi_normalized_F_in(est, m.T1, m.T2, Fu) == FM_OK) {
-    inlier_matches(&m, r, work + 3 * r->n + 4 * FMI_GRIC_FIT_MATCHES, &sub);
-    if (sub.n >= 8)
-      compare_models(&sub, Fu, seed, work, pool, r);
-  }
+  else if (count >= 8 && fmi_normalized_F_in(est, m.T1, m.T2, Fu) == FM_OK)
+    compare_models(&m, count, Fu, seed, work, pool, r);
   free(pool);
   free(work);
-  free(m.u1);
   if (status == FM_OK && fm_result_prefers_homography(r) && !r->warning[0])
     fmi_message_set(r->warning, "the inliers are explained as well by one "
                     "homography (GRIC %.6g against %.6g for F): a plane or a "

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 #include "fmatrix.h"
 
 /* Room for a detailed message kept on an object that failed. */
@@ -435,14 +436,43 @@ enum { FMI_CRIT_EPIPOLAR, FMI_CRIT_SAMPSON, FMI_CRIT_REPROJECTION,
 /* Matches in the coordinates the optimiser works in, with the covariance
  * of each point in those coordinates: cov1, cov2 (n x 3: xx, xy, yy), or
  * when NULL var1 I and var2 I for every match. Distances are measured in
- * the inverse of that metric: pixels for pixel-unit covariances. */
+ * the inverse of that metric: pixels for pixel-unit covariances. Match k
+ * of the problem is match idx[k] of x1, x2 (k itself when idx is NULL:
+ * the robust methods refine over their inliers without copying them), its
+ * points T1 x1 and T2 x2 (similarities, applied when read; x1 and x2
+ * themselves when NULL). Criterion iterative-linear takes no idx. */
 typedef struct fmi_problem {
   size_t n;
   const double *x1, *x2;
+  const size_t *idx;
+  const double *T1, *T2;
   const double *cov1, *cov2;
   double var1, var2;
   int criterion;
 } fmi_problem;
+
+/* The index in x1, x2 (and cov1, cov2) of match k of pb. */
+static inline size_t fmi_problem_match(const fmi_problem *pb, size_t k)
+{
+  return pb->idx ? pb->idx[k] : k;
+}
+
+/* The points of match k of pb in the optimiser's coordinates. */
+static inline void fmi_problem_points(const fmi_problem *pb, size_t k,
+                                      double p1[2], double p2[2])
+{
+  size_t i = fmi_problem_match(pb, k);
+  const double *x1 = &pb->x1[2 * i], *x2 = &pb->x2[2 * i];
+  if (pb->T1) {
+    p1[0] = pb->T1[0] * x1[0] + pb->T1[2];
+    p1[1] = pb->T1[4] * x1[1] + pb->T1[5];
+    p2[0] = pb->T2[0] * x2[0] + pb->T2[2];
+    p2[1] = pb->T2[4] * x2[1] + pb->T2[5];
+  } else {
+    memcpy(p1, x1, 2 * sizeof *p1);
+    memcpy(p2, x2, 2 * sizeof *p2);
+  }
+}
 
 /* Residuals per match of a criterion (2 for epipolar, else 1). */
 int fmi_criterion_residual_count(int criterion);
@@ -527,18 +557,28 @@ double fmi_rng_gaussian(fmi_rng *rng); /* standard normal */
  * u = T x = s x + c (s1 = T1[0], s2 = T2[0]), in which the robust methods
  * compute: their hypotheses F are those of the normalised coordinates, and
  * distances are turned back into pixels through s1 and s2, so that far-off
- * or huge coordinates lose no precision. */
+ * or huge coordinates lose no precision. The normalised coordinates are
+ * computed when read (fmi_match_u), not stored: two multiplications and
+ * additions a point, against 32 bytes a match for a copy. */
 typedef struct fmi_matches {
   size_t n;
   const double *x1, *x2;
-  double *u1, *u2;
   double T1[9], T2[9];
   double s1, s2;
 } fmi_matches;
 
-/* m for the matches of r (u1 and u2 allocated: free(m->u1) frees both);
- * FM_EDEGENERATE when they cannot be normalised, FM_ENOMEM. */
+/* m for the matches of r (m reads r->x1 and r->x2); FM_EDEGENERATE when
+ * they cannot be normalised. */
 fm_status fmi_matches_init(fmi_matches *m, const fm_result *r);
+/* The normalised coordinates u1 = T1 x1 and u2 = T2 x2 of match i. */
+static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
+                               double u2[2])
+{
+  u1[0] = m->T1[0] * m->x1[2 * i] + m->T1[2];
+  u1[1] = m->T1[4] * m->x1[2 * i + 1] + m->T1[5];
+  u2[0] = m->T2[0] * m->x2[2 * i] + m->T2[2];
+  u2[1] = m->T2[4] * m->x2[2 * i + 1] + m->T2[5];
+}
 /* The scale of the images' content, pixels: 1 / T[0], the points' mean
  * distance to their centroid over sqrt(2) (the smaller image's). */
 double fmi_matches_scale(const fmi_matches *m);
@@ -554,6 +594,10 @@ double fmi_matches_scale(const fmi_matches *m);
 int fmi_seven_point_sample(const double *u1, const double *u2,
                            const size_t idx[FMI_SAMPLE_SIZE],
                            double F[FM_MAX_SOLUTIONS][9]);
+/* The same for the matches idx[0..6] of m. */
+int fmi_seven_point_matches(const fmi_matches *m,
+                            const size_t idx[FMI_SAMPLE_SIZE],
+                            double F[FM_MAX_SOLUTIONS][9]);
 
 enum { FMI_SAMPLER_UNIFORM, FMI_SAMPLER_BUCKETED, FMI_SAMPLER_PROSAC };
 typedef struct fmi_sampler {
@@ -621,8 +665,9 @@ static inline double fmi_squared_residual(int kind, const double F[9],
 static inline double fmi_match_residual(int kind, const fmi_matches *m,
                                         const double F[9], size_t i)
 {
-  return fmi_squared_residual(kind, F, &m->u1[2 * i], &m->u2[2 * i], m->s1,
-                              m->s2);
+  double u1[2], u2[2];
+  fmi_match_u(m, i, u1, u2);
+  return fmi_squared_residual(kind, F, u1, u2, m->s1, m->s2);
 }
 
 /* How a hypothesis is scored (score.c); lower scores are better. */
@@ -773,9 +818,11 @@ fm_status fmi_m_estimate(fm_estimator *self, fm_result *r,
 /* Method nonlinear (refine.c): refines the linear start est (normalised
  * coordinates, so that large or far-off coordinates lose no precision) by
  * the options of self; the result in pixels into r->F[0], in the
- * optimiser's normalised coordinates into est. */
+ * optimiser's normalised coordinates into est. The matches are
+ * idx[0..r->n-1] of r->x1, r->x2 (the first r->n when idx is NULL), st1
+ * and st2 their point statistics. */
 fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
-                            const fmi_point_stats *st1,
+                            const size_t *idx, const fmi_point_stats *st1,
                             const fmi_point_stats *st2,
                             fmi_normalized_F *est);
 /* est's F in the coordinates of T1, T2 instead of est's own, unit norm. */

@@ -22,8 +22,10 @@ static double weighted_cost(const fmi_problem *pb, const double F[9],
   double cost = 0;
   size_t i;
   for (i = 0; i < pb->n; i++) {
-    double r = fmi_algebraic(F, &pb->x1[2 * i], &pb->x2[2 * i]);
-    double wi = fmi_epipolar_weight(pb, F, i);
+    double p1[2], p2[2], r, wi;
+    fmi_problem_points(pb, i, p1, p2);
+    r = fmi_algebraic(F, p1, p2);
+    wi = fmi_epipolar_weight(pb, F, i);
     if (w)
       w[i] = wi;
     cost += wi * wi * r * r;
@@ -58,7 +60,8 @@ fm_status fmi_refine_iterative(const fmi_problem *pb,
       report->cost = cost;
       memcpy(best, F, sizeof best);
     }
-    fmi_design_reduce(pb->n, pb->x1, pb->x2, I, I, w, R);
+    fmi_design_reduce(pb->n, pb->x1, pb->x2, pb->T1 ? pb->T1 : I,
+                      pb->T2 ? pb->T2 : I, w, R);
     if (fmi_svd9(R, s, Vt) != FM_OK) {
       free(w);
       fmi_message_set(msg, "LAPACK failed on the weighted design matrix");

@@ -54,14 +54,13 @@ static int reweighted_fit(const fmi_lo_context *c, const double F[9],
   size_t i, k = 0, stride = m->n > FMI_LO_ROWS ? m->n / FMI_LO_ROWS : 1;
   /* Only the matches of nonzero weight enter the design matrix. */
   for (i = 0; i < m->n; i += stride) {
-    double r2 = fmi_match_residual(c->score->residual, m, F, i);
-    double w = sampson_row_weight(m, F, &m->u1[2 * i], &m->u2[2 * i],
-                                  fmi_marginal_weight(r2, c->score->threshold));
+    double r2 = fmi_match_residual(c->score->residual, m, F, i), w;
+    fmi_match_u(m, i, &p1[2 * k], &p2[2 * k]);
+    w = sampson_row_weight(m, F, &p1[2 * k], &p2[2 * k],
+                           fmi_marginal_weight(r2, c->score->threshold));
     if (!(w > 0))
       continue;
     c->weights[k] = w;
-    memcpy(&p1[2 * k], &m->u1[2 * i], 2 * sizeof *p1);
-    memcpy(&p2[2 * k], &m->u2[2 * i], 2 * sizeof *p2);
     k++;
   }
   if (k < 8)
@@ -88,8 +87,7 @@ static int inner_fit(const fmi_lo_context *c, const double F[9], size_t pool,
     if (j < k)
       continue;
     chosen[k] = i;
-    memcpy(&x1[2 * k], &m->u1[2 * i], 2 * sizeof *x1);
-    memcpy(&x2[2 * k], &m->u2[2 * i], 2 * sizeof *x2);
+    fmi_match_u(m, i, &x1[2 * k], &x2[2 * k]);
     w[k] = sampson_row_weight(m, F, &x1[2 * k], &x2[2 * k], 1);
     k++;
   }

@@ -69,15 +69,16 @@ static fm_status reweighted_step(irls *s, double F[9], double sigma)
   double R[81], sv[9], Vt[81];
   size_t i;
   for (i = 0; i < s->m.n; i++) {
-    double alg = fabs(fmi_algebraic(F, &s->m.u1[2 * i], &s->m.u2[2 * i]));
+    double u1[2], u2[2], alg;
+    fmi_match_u(&s->m, i, u1, u2);
+    alg = fabs(fmi_algebraic(F, u1, u2));
     /* r_i = alg_i / g_i, so the row u_i / g_i has residual r_i. */
     double g = s->r[i] > 0 ? alg / s->r[i] : 0;
     s->w[i] = sigma > 0 ? weight_of(s->weight, s->r[i] / sigma)
                         : (s->r[i] == 0);
     s->rows[i] = g > 0 ? sqrt(s->w[i]) / g : sqrt(s->w[i]);
   }
-  fmi_design_reduce(s->m.n, s->m.u1, s->m.u2, fmi_identity3, fmi_identity3,
-                    s->rows, R);
+  fmi_design_reduce(s->m.n, s->m.x1, s->m.x2, s->m.T1, s->m.T2, s->rows, R);
   if (fmi_svd9(R, sv, Vt) != FM_OK)
     return FM_ENUMERIC;
   fmi_eight_point(Vt, F);
@@ -171,6 +172,5 @@ fm_status fmi_m_estimate(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "cannot normalise the points");
   }
   free(work);
-  free(s.m.u1);
   return status;
 }

@@ -27,3 +27,15 @@ int fmi_seven_point_sample(const double *u1, const double *u2,
   fmi_null_vector9(A, 7, pivot, free_cols[1], F2);
   return fmi_singular_pencil(F1, F2, F);
 }
+
+int fmi_seven_point_matches(const fmi_matches *m,
+                            const size_t idx[FMI_SAMPLE_SIZE],
+                            double F[FM_MAX_SOLUTIONS][9])
+{
+  static const size_t in_order[FMI_SAMPLE_SIZE] = {0, 1, 2, 3, 4, 5, 6};
+  double u1[2 * FMI_SAMPLE_SIZE], u2[2 * FMI_SAMPLE_SIZE];
+  int k;
+  for (k = 0; k < FMI_SAMPLE_SIZE; k++)
+    fmi_match_u(m, idx[k], &u1[2 * k], &u2[2 * k]);
+  return fmi_seven_point_sample(u1, u2, in_order, F);
+}

@@ -59,8 +59,11 @@ static int homography_4(const fmi_matches *m, const size_t idx[4],
 {
   double A[8][9];
   int pivot[8], r, col;
-  for (r = 0; r < 4; r++)
-    dlt_rows(&m->u1[2 * idx[r]], &m->u2[2 * idx[r]], &A[2 * r]);
+  for (r = 0; r < 4; r++) {
+    double u1[2], u2[2];
+    fmi_match_u(m, idx[r], u1, u2);
+    dlt_rows(u1, u2, &A[2 * r]);
+  }
   if (fmi_row_reduce9(A, 8, pivot) < 8)
     return 0;
   for (col = 0, r = 0; col < 9 && r < 8 && pivot[r] == col; col++, r++)
@@ -77,8 +80,11 @@ int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
   int j;
   if (k == 4)
     return homography_4(m, idx, H);
-  for (i = 0; i < k; i++)
-    add_dlt_rows(&m->u1[2 * idx[i]], &m->u2[2 * idx[i]], M);
+  for (i = 0; i < k; i++) {
+    double u1[2], u2[2];
+    fmi_match_u(m, idx[i], u1, u2);
+    add_dlt_rows(u1, u2, M);
+  }
   if (fmi_svd9(M, s, Vt) != FM_OK || !(s[7] > 1e-12 * s[0]))
     return 0;
   for (j = 0; j < 9; j++)
@@ -90,9 +96,9 @@ int fmi_fit_homography(const fmi_matches *m, const size_t *idx, size_t k,
 static double transfer_error2(const fmi_matches *m, const double H[9],
                               size_t i)
 {
-  const double *p1 = &m->u1[2 * i], *p2 = &m->u2[2 * i];
-  double w = H[6] * p1[0] + H[7] * p1[1] + H[8];
-  double dx, dy;
+  double p1[2], p2[2], w, dx, dy;
+  fmi_match_u(m, i, p1, p2);
+  w = H[6] * p1[0] + H[7] * p1[1] + H[8];
   if (w == 0)
     return HUGE_VAL;
   dx = (H[0] * p1[0] + H[1] * p1[1] + H[2]) / w - p2[0];
@@ -209,8 +215,9 @@ static void complete_from_parallax(const fmi_matches *m, const double H[9],
   size_t pair[2] = {a, b};
   int k;
   for (k = 0; k < 2; k++) {
-    double p1[3] = {m->u1[2 * pair[k]], m->u1[2 * pair[k] + 1], 1};
-    double p2[3] = {m->u2[2 * pair[k]], m->u2[2 * pair[k] + 1], 1}, q[3];
+    double p1[3], p2[3], q[3];
+    fmi_match_u(m, pair[k], p1, p2);
+    p1[2] = p2[2] = 1;
     fmi_mul3v(H, p1, q);
     cross(q, p2, l[k]);
   }
@@ -306,14 +313,15 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
 static double line_distance(const fmi_matches *m, const double H[9],
                             const double e2[3], size_t i)
 {
-  double p1[3] = {m->u1[2 * i], m->u1[2 * i + 1], 1}, q[3], l[3];
-  double norm;
+  double p1[3], p2[2], q[3], l[3], norm;
+  fmi_match_u(m, i, p1, p2);
+  p1[2] = 1;
   fmi_mul3v(H, p1, q);
   cross(e2, q, l);
   norm = sqrt(l[0] * l[0] + l[1] * l[1]);
   if (!(norm > 0))
     return HUGE_VAL;
-  return fabs(l[0] * m->u2[2 * i] + l[1] * m->u2[2 * i + 1] + l[2]) /
+  return fabs(l[0] * p2[0] + l[1] * p2[1] + l[2]) /
          (norm * m->s2);
 }
 
@@ -333,8 +341,9 @@ size_t fmi_parallax_chance(const fmi_matches *m, const double H[9],
     fmi_rng_init(&rng, seed, FMI_CHANCE_STREAM + k);
     draw_indices(&rng, count, pool, idx, 2);
     for (j = 0; j < 2; j++) {
-      double p1[3] = {m->u1[2 * idx[j]], m->u1[2 * idx[j] + 1], 1};
-      double p2[3] = {m->u2[2 * idx[j]], m->u2[2 * idx[j] + 1], 1}, q[3];
+      double p1[3], p2[3], q[3];
+      fmi_match_u(m, idx[j], p1, p2);
+      p1[2] = p2[2] = 1;
       fmi_mul3v(H, p1, q);
       cross(q, p2, l[j]);
     }

@@ -17,16 +17,6 @@ static double similarity(const fmi_point_stats *st, double T[9])
   return T[0];
 }
 
-static void transform(const double T[9], size_t n, const double *x,
-                      double *out)
-{
-  size_t i;
-  for (i = 0; i < n; i++) {
-    out[2 * i] = T[0] * x[2 * i] + T[2];
-    out[2 * i + 1] = T[4] * x[2 * i + 1] + T[5];
-  }
-}
-
 static void scale_covariances(size_t n, const double *cov, double s2,
                               double *out)
 {
@@ -52,9 +42,9 @@ static int exact_start(const fmi_problem *pb, const double F[9])
     norm += F[k] * F[k];
   norm = sqrt(norm);
   for (i = 0; i < pb->n; i++) {
-    const double x1[3] = {pb->x1[2 * i], pb->x1[2 * i + 1], 1};
-    const double x2[3] = {pb->x2[2 * i], pb->x2[2 * i + 1], 1};
-    double g[3], scale;
+    double x1[3], x2[3], g[3], scale;
+    fmi_problem_points(pb, i, x1, x2);
+    x1[2] = x2[2] = 1;
     fmi_mul3v(F, x1, g);
     scale = norm * sqrt((x1[0] * x1[0] + x1[1] * x1[1] + 1) *
                         (x2[0] * x2[0] + x2[1] * x2[1] + 1));
@@ -129,16 +119,16 @@ fm_status fmi_normalized_F_in(const fmi_normalized_F *est, const double T1[9],
 }
 
 fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
-                            const fmi_point_stats *st1,
+                            const size_t *idx, const fmi_point_stats *st1,
                             const fmi_point_stats *st2, fmi_normalized_F *est)
 {
   double T1[9], T2[9], Fn[9];
   double s1 = similarity(st1, T1), s2 = similarity(st2, T2);
   size_t n = r->n;
-  double *work = malloc((r->cov1 ? 10 : 4) * (n ? n : 1) * sizeof *work);
+  double *work = r->cov1 ? malloc(6 * (n ? n : 1) * sizeof *work) : NULL;
   fmi_problem pb;
   fm_status status;
-  if (!work) {
+  if (r->cov1 && !work) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
@@ -147,19 +137,21 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "cannot normalise the points");
     return FM_EDEGENERATE;
   }
+  /* The optimiser reads the points through T1 and T2. */
   pb.n = n;
-  pb.x1 = work;
-  pb.x2 = work + 2 * n;
-  transform(T1, n, r->x1, work);
-  transform(T2, n, r->x2, work + 2 * n);
+  pb.x1 = r->x1;
+  pb.x2 = r->x2;
+  pb.idx = idx;
+  pb.T1 = T1;
+  pb.T2 = T2;
   pb.cov1 = pb.cov2 = NULL;
   pb.var1 = s1 * s1;
   pb.var2 = s2 * s2;
-  if (r->cov1) {
-    scale_covariances(n, r->cov1, s1 * s1, work + 4 * n);
-    scale_covariances(n, r->cov2, s2 * s2, work + 7 * n);
-    pb.cov1 = work + 4 * n;
-    pb.cov2 = work + 7 * n;
+  if (r->cov1) { /* only method nonlinear's: idx is NULL */
+    scale_covariances(n, r->cov1, s1 * s1, work);
+    scale_covariances(n, r->cov2, s2 * s2, work + 3 * n);
+    pb.cov1 = work;
+    pb.cov2 = work + 3 * n;
   }
   pb.criterion = (int)self->options[FMI_EST_CRITERION].integer;
   memset(&r->refine, 0, sizeof r->refine);

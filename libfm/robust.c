@@ -29,7 +29,6 @@
 fm_status fmi_matches_init(fmi_matches *m, const fm_result *r)
 {
   fmi_point_stats st1, st2;
-  size_t i;
   memset(m, 0, sizeof *m);
   m->n = r->n;
   m->x1 = r->x1;
@@ -39,16 +38,6 @@ fm_status fmi_matches_init(fmi_matches *m, const fm_result *r)
   if (fmi_normalization(FMI_NORM_ISOTROPIC, &st1, m->T1) != FM_OK ||
       fmi_normalization(FMI_NORM_ISOTROPIC, &st2, m->T2) != FM_OK)
     return FM_EDEGENERATE;
-  m->u1 = malloc(4 * r->n * sizeof *m->u1);
-  if (!m->u1)
-    return FM_ENOMEM;
-  m->u2 = m->u1 + 2 * r->n;
-  for (i = 0; i < r->n; i++) {
-    m->u1[2 * i] = m->T1[0] * r->x1[2 * i] + m->T1[2];
-    m->u1[2 * i + 1] = m->T1[4] * r->x1[2 * i + 1] + m->T1[5];
-    m->u2[2 * i] = m->T2[0] * r->x2[2 * i] + m->T2[2];
-    m->u2[2 * i + 1] = m->T2[4] * r->x2[2 * i + 1] + m->T2[5];
-  }
   m->s1 = m->T1[0];
   m->s2 = m->T2[0];
   return FM_OK;
@@ -80,17 +69,15 @@ static size_t select_inliers(const fmi_matches *m, int residual,
  * (noise-free coplanar inliers, for instance, do not, Sect. 5.2). On
  * success, F8 is their 8-point F (rank 2, pixels): the least-squares step
  * of Sect. 3.7.2. */
-static fm_status inlier_eight_point(fm_estimator *self, const double *in1,
-                                    const double *in2, size_t count,
-                                    double F8[9])
+static fm_status inlier_eight_point(fm_estimator *self,
+                                    const fmi_matches *in, double F8[9])
 {
   double R[81], s[9], Vt[81];
   double tolerance = self->options[FMI_EST_RANK_TOLERANCE].real;
   /* The rounding floor of the linear methods' rank test, for coordinates
    * normalised to unit scale. */
-  double rounding = 64 * DBL_EPSILON * (sqrt((double)count) + 2);
-  fmi_design_reduce(count, in1, in2, fmi_identity3, fmi_identity3, NULL,
-                    R);
+  double rounding = 64 * DBL_EPSILON * (sqrt((double)in->n) + 2);
+  fmi_design_reduce(in->n, in->x1, in->x2, in->T1, in->T2, NULL, R);
   if (fmi_svd9(R, s, Vt) != FM_OK) {
     fmi_message_set(self->message, "LAPACK failed on the design matrix");
     return FM_ENUMERIC;
@@ -98,7 +85,7 @@ static fm_status inlier_eight_point(fm_estimator *self, const double *in1,
   if (!(s[7] > fmax(tolerance, rounding) * s[0])) {
     fmi_message_set(self->message, "the %zu inliers leave F undetermined: "
                     "their U_n has rank below 8 (coplanar scene points or a "
-                    "critical configuration; Sect. 5.2)", count);
+                    "critical configuration; Sect. 5.2)", in->n);
     return FM_EDEGENERATE;
   }
   fmi_eight_point(Vt, F8);
@@ -106,56 +93,66 @@ static fm_status inlier_eight_point(fm_estimator *self, const double *in1,
   return fm_normalize_F(F8, F8) == FM_OK ? FM_OK : FM_EDEGENERATE;
 }
 
-static double sampson_cost(const fmi_matches *m, const double F[9],
-                           size_t count, const double *in1, const double *in2)
+static double sampson_cost(const fmi_matches *in, const double F[9])
 {
   double sum = 0;
   size_t i;
-  for (i = 0; i < count; i++)
-    sum += fmi_squared_residual(FMI_RES_SAMPSON, F, &in1[2 * i],
-                                &in2[2 * i], m->s1, m->s2);
+  for (i = 0; i < in->n; i++)
+    sum += fmi_match_residual(FMI_RES_SAMPSON, in, F, i);
   return sum;
 }
 
-/* The inliers, pixel and normalised coordinates: buffer holds x1, x2, u1,
- * u2 of the count inliers (2 count doubles each). */
+/* The count inliers of m (mask) into *in, normalised as m, their pixel
+ * coordinates in buffer (4 count doubles). */
 static void gather_inliers(const fmi_matches *m, const unsigned char *mask,
-                           size_t count, double *buffer)
+                           size_t count, double *buffer, fmi_matches *in)
 {
   size_t i, k = 0;
+  *in = *m;
+  in->n = count;
+  in->x1 = buffer;
+  in->x2 = buffer + 2 * count;
   for (i = 0; i < m->n; i++)
     if (mask[i]) {
       memcpy(&buffer[2 * k], &m->x1[2 * i], 2 * sizeof *buffer);
       memcpy(&buffer[2 * (count + k)], &m->x2[2 * i], 2 * sizeof *buffer);
-      memcpy(&buffer[2 * (2 * count + k)], &m->u1[2 * i], 2 * sizeof *buffer);
-      memcpy(&buffer[2 * (3 * count + k)], &m->u2[2 * i], 2 * sizeof *buffer);
       k++;
     }
 }
 
 /* Method nonlinear with `criterion` (FMI_REFINE_*) over the count inliers
- * (pixels in buffer), from F; F updated in place. */
+ * of m (mask; st1, st2 their point statistics), from F; F updated in
+ * place. The optimiser reads them through an index, not a copy. */
 static fm_status minimise_over(fm_estimator *self, fm_result *r,
-                               const fmi_matches *m, double *buffer,
-                               size_t count, int criterion, double F[9])
+                               const fmi_matches *m,
+                               const unsigned char *mask, size_t count,
+                               const fmi_point_stats *st1,
+                               const fmi_point_stats *st2, int criterion,
+                               double F[9])
 {
   fm_estimator sub = *self;
   fm_result part;
-  fmi_point_stats st1, st2;
   fmi_normalized_F est;
+  size_t i, k = 0, *idx = malloc(count * sizeof *idx);
   fm_status status;
+  if (!idx) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  for (i = 0; i < m->n; i++)
+    if (mask[i])
+      idx[k++] = i;
   memset(&part, 0, sizeof part);
-  part.x1 = buffer;
-  part.x2 = buffer + 2 * count;
+  part.x1 = (double *)m->x1; /* only read */
+  part.x2 = (double *)m->x2;
   part.n = count;
   memcpy(est.T1, m->T1, sizeof est.T1);
   memcpy(est.T2, m->T2, sizeof est.T2);
   memcpy(est.F, F, sizeof est.F);
-  fmi_point_stats_compute(count, part.x1, &st1);
-  fmi_point_stats_compute(count, part.x2, &st2);
   sub.options[FMI_EST_CRITERION].integer = criterion - 1;
   sub.options[FMI_EST_OPTIMIZER].integer = FMI_OPTIMIZER_MINPACK;
-  status = fmi_refine_result(&sub, &part, &st1, &st2, &est);
+  status = fmi_refine_result(&sub, &part, idx, st1, st2, &est);
+  free(idx);
   if (status == FM_OK)
     status = fmi_normalized_F_in(&est, m->T1, m->T2, F);
   if (status != FM_OK) {
@@ -174,23 +171,29 @@ static fm_status refine_inliers(fm_estimator *self, fm_result *r,
                                 const unsigned char *mask, size_t count,
                                 int criterion, double F[9])
 {
-  double F8[9], *buffer = malloc(8 * count * sizeof *buffer);
-  double *in1 = buffer + 4 * count, *in2 = buffer + 6 * count;
+  double F8[9], *buffer = malloc(4 * count * sizeof *buffer);
+  fmi_matches in;
+  fmi_point_stats st1, st2;
   fm_status status;
   if (!buffer) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  gather_inliers(m, mask, count, buffer);
-  status = inlier_eight_point(self, in1, in2, count, F8);
+  gather_inliers(m, mask, count, buffer, &in);
+  status = inlier_eight_point(self, &in, F8);
   /* Start from whichever of the search's F and the inliers' 8-point F fits
    * them better. */
-  if (status == FM_OK && sampson_cost(m, F8, count, in1, in2) <
-                             sampson_cost(m, F, count, in1, in2))
+  if (status == FM_OK && sampson_cost(&in, F8) < sampson_cost(&in, F))
     memcpy(F, F8, sizeof F8);
-  if (status == FM_OK && criterion != FMI_REFINE_NONE)
-    status = minimise_over(self, r, m, buffer, count, criterion, F);
+  if (criterion != FMI_REFINE_NONE) {
+    fmi_point_stats_compute(count, in.x1, &st1);
+    fmi_point_stats_compute(count, in.x2, &st2);
+  }
+  /* The copy goes before the minimiser's buffers come. */
   free(buffer);
+  if (status == FM_OK && criterion != FMI_REFINE_NONE)
+    status = minimise_over(self, r, m, mask, count, &st1, &st2, criterion,
+                           F);
   return status;
 }
 
@@ -803,6 +806,5 @@ fm_status fmi_robust_estimate(fm_estimator *self, fm_result *r,
       status = fmi_denormalize(m.T1, m.T2, est->F, r->F[0]);
   }
   free(scratch);
-  free(m.u1);
   return status;
 }

@@ -136,8 +136,9 @@ static int orientation_consistent(const fmi_matches *m, const double F[9],
     }
   }
   for (k = 0; k < FMI_SAMPLE_SIZE; k++) {
-    const double *p1 = &m->u1[2 * idx[k]], *p2 = &m->u2[2 * idx[k]];
-    double x2[3] = {p2[0], p2[1], 1}, l[3], ex[3], v;
+    double p1[2], x2[3], l[3], ex[3], v;
+    fmi_match_u(m, idx[k], p1, x2);
+    x2[2] = 1;
     l[0] = F[0] * p1[0] + F[1] * p1[1] + F[2];
     l[1] = F[3] * p1[0] + F[4] * p1[1] + F[5];
     l[2] = F[6] * p1[0] + F[7] * p1[1] + F[8];
@@ -183,7 +184,7 @@ static void *run_worker(void *arg)
       count = w->cfg->solve(m, idx, Fn);
     else
       count = has_repeated_point(m, idx)
-                  ? 0 : fmi_seven_point_sample(m->u1, m->u2, idx, Fn);
+                  ? 0 : fmi_seven_point_matches(m, idx, Fn);
     if (count == 0 || all_rank_below_two(Fn, count))
       w->degenerate++;
     for (s = 0; s < count; s++) {

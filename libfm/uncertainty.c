@@ -130,6 +130,8 @@ static fm_status normalise_problem(const fm_result *r, int criterion,
   np->pb.n = n;
   np->pb.x1 = np->work;
   np->pb.x2 = np->work + 2 * n;
+  np->pb.idx = NULL; /* the normalised copies in work */
+  np->pb.T1 = np->pb.T2 = NULL;
   np->pb.cov1 = np->pb.cov2 = NULL;
   np->pb.var1 = s1 * s1;
   np->pb.var2 = s2 * s2;

@@ -18,6 +18,8 @@ static void problem_of(const scene *s, int criterion, const double *cov,
   pb->n = s->n;
   pb->x1 = s->x1;
   pb->x2 = s->x2;
+  pb->idx = NULL;
+  pb->T1 = pb->T2 = NULL;
   pb->cov1 = cov;
   pb->cov2 = cov ? cov + 3 * s->n : NULL;
   pb->var1 = 1.7;

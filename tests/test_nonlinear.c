@@ -41,6 +41,8 @@ static void normalised_problem(const scene *s, int criterion, double *work,
   pb->n = s->n;
   pb->x1 = work;
   pb->x2 = work + 2 * s->n;
+  pb->idx = NULL;
+  pb->T1 = pb->T2 = NULL;
   pb->cov1 = pb->cov2 = NULL;
   pb->var1 = T1[0] * T1[0];
   pb->var2 = T2[0] * T2[0];

@@ -1,6 +1,9 @@
 /* Minimising a criterion with MINPACK's Levenberg-Marquardt (cminpack
- * lmder, analytic Jacobian) over the 7 parameters of a map of Sect. 3.4.2,
- * re-choosing the map when the current one degrades. */
+ * lmstr, analytic Jacobian) over the 7 parameters of a map of Sect. 3.4.2,
+ * re-choosing the map when the current one degrades. lmstr takes the
+ * Jacobian one row at a time into a 7 x 7 triangular factor, where lmder
+ * would store all of it (7 doubles a residual): its memory is two doubles
+ * a residual. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,17 +21,22 @@ typedef struct lm_context {
   fmi_map map;
   double switch_ratio;
   int want_switch;
-  /* Evaluations left over all lmder runs: a run that would exceed them is
+  /* Evaluations left over all lmstr runs: a run that would exceed them is
    * stopped, with out_of_budget set. */
   int budget, out_of_budget;
   /* The lowest cost seen and its F: restarts and rounding cannot lose it. */
   double best_cost, best_F[9];
   fmi_refine_report *report;
+  /* The Jacobian being taken: F and dF/dp at its iterate, the residuals'
+   * gradients of match grad_match (residuals per match: per_match). */
+  double F[9], J[63], grad[18];
+  size_t grad_match;
+  int per_match;
 } lm_context;
 
 /* Once per iteration (iflag 0, p the current iterate): record the cost and
  * keep the best F, and ask for a new map when the current one has become
- * poor for the current F. lmder also calls this just before it returns. */
+ * poor for the current F. lmstr also calls this just before it returns. */
 static int lm_iteration(lm_context *c, int m, const double *p,
                         const double *fvec)
 {
@@ -56,47 +64,67 @@ static int lm_iteration(lm_context *c, int m, const double *p,
   return 0;
 }
 
-static int lm_callback(void *user, int m, int n, const double *p,
-                       double *fvec, double *fjac, int ldfjac, int iflag)
+/* The residuals at p into fvec (iflag 1). */
+static int lm_residuals(lm_context *c, const double *p, double *fvec)
 {
-  lm_context *c = user;
   const fmi_problem *pb = c->pb;
-  double F[9], J[63], res[2], grad[18];
-  size_t i;
-  int row = 0, k, q, e;
-  (void)n;
-  if (iflag == 0)
-    return lm_iteration(c, m, p, fvec);
-  if (iflag == 1) {
-    if (c->budget <= 0) {
-      c->out_of_budget = 1;
-      return -1;
-    }
-    c->budget--;
+  double F[9], res[2];
+  size_t i, row = 0;
+  int k;
+  if (c->budget <= 0) {
+    c->out_of_budget = 1;
+    return -1;
   }
+  c->budget--;
   fmi_map_to_F(&c->map, p, F);
-  if (iflag == 2)
-    fmi_map_jacobian(&c->map, p, J);
   for (i = 0; i < pb->n; i++) {
-    int count = fmi_criterion_residuals(pb, F, i, res, iflag == 2 ? grad : NULL);
-    for (k = 0; k < count; k++, row++) {
-      if (iflag == 1) {
-        fvec[row] = res[k];
-        continue;
-      }
-      /* Chain rule: d res / d p = (d res / d F) (d F / d p). */
-      for (q = 0; q < 7; q++) {
-        double sum = 0;
-        for (e = 0; e < 9; e++)
-          sum += grad[9 * k + e] * J[7 * e + q];
-        fjac[row + (size_t)ldfjac * (size_t)q] = sum;
-      }
-    }
+    int count = fmi_criterion_residuals(pb, F, i, res, NULL);
+    for (k = 0; k < count; k++)
+      fvec[row++] = res[k];
   }
   return 0;
 }
 
-/* MINPACK's info (lmder.c documents each) as libfm's termination. */
+/* Row `row` of the Jacobian at p into fjrow. lmstr asks for the rows in
+ * order from 0, so F and dF/dp are those of row 0, and the gradients of a
+ * match serve each of its residuals. */
+static void lm_jacobian_row(lm_context *c, const double *p, size_t row,
+                            double fjrow[7])
+{
+  size_t i = row / (size_t)c->per_match;
+  int k = (int)(row % (size_t)c->per_match), q, e;
+  if (row == 0) {
+    fmi_map_to_F(&c->map, p, c->F);
+    fmi_map_jacobian(&c->map, p, c->J);
+  }
+  if (row == 0 || i != c->grad_match) {
+    double res[2];
+    fmi_criterion_residuals(c->pb, c->F, i, res, c->grad);
+    c->grad_match = i;
+  }
+  /* Chain rule: d res / d p = (d res / d F) (d F / d p). */
+  for (q = 0; q < 7; q++) {
+    double sum = 0;
+    for (e = 0; e < 9; e++)
+      sum += c->grad[9 * k + e] * c->J[7 * e + q];
+    fjrow[q] = sum;
+  }
+}
+
+static int lm_callback(void *user, int m, int n, const double *p,
+                       double *fvec, double *fjrow, int iflag)
+{
+  lm_context *c = user;
+  (void)n;
+  if (iflag == 0)
+    return lm_iteration(c, m, p, fvec);
+  if (iflag == 1)
+    return lm_residuals(c, p, fvec);
+  lm_jacobian_row(c, p, (size_t)(iflag - 2), fjrow);
+  return 0;
+}
+
+/* MINPACK's info (lmstr.c documents each) as libfm's termination. */
 static fm_status termination_of(int info)
 {
   switch (info) {
@@ -108,22 +136,22 @@ static fm_status termination_of(int info)
   return FM_ENUMERIC; /* 0: improper input */
 }
 
-/* One lmder run in the map of c from p, with the evaluations left;
- * returns MINPACK's info. */
-static int run_lmder(lm_context *c, const fmi_refine_config *cfg, int m,
+/* One lmstr run in the map of c from p, with the evaluations left;
+ * returns MINPACK's info. work: 2 m doubles. */
+static int run_lmstr(lm_context *c, const fmi_refine_config *cfg, int m,
                      double p[7], double *work)
 {
-  double *fvec = work, *fjac = work + m, *wa4 = fjac + (size_t)m * 7;
-  double diag[7], qtf[7], wa1[7], wa2[7], wa3[7];
+  double *fvec = work, *wa4 = work + m;
+  double fjac[49], diag[7], qtf[7], wa1[7], wa2[7], wa3[7];
   int ipvt[7], nfev = 0, njev = 0, info;
-  info = lmder(lm_callback, c, m, 7, p, fvec, fjac, m, cfg->tolerance,
+  info = lmstr(lm_callback, c, m, 7, p, fvec, fjac, 7, cfg->tolerance,
                cfg->tolerance, 0, c->budget, diag, 1, 100, 1, &nfev, &njev,
                ipvt, qtf, wa1, wa2, wa3, wa4);
   c->report->iterations += njev;
   return info;
 }
 
-/* The minimisation from the map of c and F: lmder runs, each restarted
+/* The minimisation from the map of c and F: lmstr runs, each restarted
  * from the best F in a new map when the current one degrades, until one
  * ends by itself or the evaluations run out. Returns the termination, or
  * FM_EDEGENERATE when F leaves the rank-2 matrices. */
@@ -138,10 +166,10 @@ static fm_status minimise_in_maps(lm_context *c, const fmi_refine_config *cfg,
       return FM_EDEGENERATE;
     c->want_switch = 0;
     c->switch_ratio = switches < FMI_MAX_MAP_SWITCHES ? cfg->switch_ratio : 0;
-    info = run_lmder(c, cfg, m, p, work);
+    info = run_lmstr(c, cfg, m, p, work);
     if (c->out_of_budget)
       return FM_STOP_MAXEVAL;
-    /* A switch asked for at lmder's final call, after it stopped by its
+    /* A switch asked for at lmstr's final call, after it stopped by its
      * own tests, is not taken: the run is over. */
     if (info >= 0 || !c->want_switch)
       return termination_of(info);
@@ -160,8 +188,9 @@ fm_status fmi_refine_minpack_from(const fmi_problem *pb,
                                   fmi_refine_report *report,
                                   char msg[FMI_MESSAGE_SIZE])
 {
-  int m = fmi_criterion_residual_count(pb->criterion) * (int)pb->n;
-  double *work = malloc((size_t)m * 9 * sizeof *work);
+  int per_match = fmi_criterion_residual_count(pb->criterion);
+  int m = per_match * (int)pb->n;
+  double *work = malloc((size_t)m * 2 * sizeof *work);
   lm_context c;
   fm_status termination;
   if (!work) {
@@ -169,6 +198,7 @@ fm_status fmi_refine_minpack_from(const fmi_problem *pb,
     return FM_ENOMEM;
   }
   c.pb = pb;
+  c.per_match = per_match;
   c.map = *start;
   c.report = report;
   c.budget = cfg->max_evaluations;
@@ -185,7 +215,7 @@ fm_status fmi_refine_minpack_from(const fmi_problem *pb,
     return FM_EDEGENERATE;
   }
   if (termination == FM_ENUMERIC) {
-    fmi_message_set(msg, "MINPACK lmder rejected its input");
+    fmi_message_set(msg, "MINPACK lmstr rejected its input");
     return FM_ENUMERIC;
   }
   /* The best F, unless rounding in the maps made it worse than the start

@@ -779,11 +779,16 @@ typedef struct fmi_lo_context {
   const fmi_matches *m;
   const fmi_score_config *score;
   uint64_t seed;
-  double *weights, *scratch; /* n each */
-  double *rows;              /* 4 n: the matches of nonzero weight */
-  size_t *pool;              /* n: the inliers of the hypothesis */
+  double *scratch; /* n */
+  /* The reweighted fits' rows of nonzero weight: their weights and
+   * points, fmi_lo_row_count(n) and 4 times that (at most 2 FMI_LO_ROWS
+   * and 8 FMI_LO_ROWS, whatever n). */
+  double *weights, *rows;
+  size_t *pool; /* n: the inliers of the hypothesis */
 } fmi_lo_context;
 void fmi_local_optimisation(void *context, fmi_hypothesis *best);
+/* The most rows a reweighted fit of local_opt.c takes of n matches. */
+size_t fmi_lo_row_count(size_t n);
 
 /* The mixture fit of the Sampson distances r[0..n-1] under an F
  * (mixture.c): inliers half-normal with standard deviation sigma, outliers

@@ -44,14 +44,26 @@ static int solve_reduced(const double R[81], double out[9])
   return fm_normalize_F(out, out) == FM_OK;
 }
 
+/* The reweighted fits take every stride-th of n matches. */
+static size_t lo_stride(size_t n)
+{
+  return n > FMI_LO_ROWS ? n / FMI_LO_ROWS : 1;
+}
+
+size_t fmi_lo_row_count(size_t n)
+{
+  size_t stride = lo_stride(n);
+  return (n + stride - 1) / stride;
+}
+
 /* One reweighted least-squares step over every match, with the marginal
  * score's weights of the residuals under F. */
 static int reweighted_fit(const fmi_lo_context *c, const double F[9],
                           double out[9])
 {
   const fmi_matches *m = c->m;
-  double R[81], *p1 = c->rows, *p2 = c->rows + 2 * m->n;
-  size_t i, k = 0, stride = m->n > FMI_LO_ROWS ? m->n / FMI_LO_ROWS : 1;
+  size_t i, k = 0, stride = lo_stride(m->n);
+  double R[81], *p1 = c->rows, *p2 = c->rows + 2 * fmi_lo_row_count(m->n);
   /* Only the matches of nonzero weight enter the design matrix. */
   for (i = 0; i < m->n; i += stride) {
     double r2 = fmi_match_residual(c->score->residual, m, F, i), w;

@@ -408,7 +408,7 @@ static fm_status lmeds(fm_estimator *self, fm_result *r, const fmi_matches *m,
 }
 
 /* The marginal score of method ransac at threshold tau, and a local
- * optimisation context over it (lo->pool and lo->rows allocated: free
+ * optimisation context over it (lo->pool and lo->weights allocated: free
  * them with lo_free). */
 static fm_status ransac_scoring(fm_estimator *self, const fmi_matches *m,
                                 double tau,
@@ -424,14 +424,15 @@ static fm_status ransac_scoring(fm_estimator *self, const fmi_matches *m,
   lo->m = m;
   lo->score = score;
   lo->seed = (uint64_t)self->options[FMI_EST_SEED].integer;
-  lo->weights = scratch + 2 * m->n; /* see fmi_robust_estimate */
   lo->scratch = scratch;
   lo->pool = malloc(m->n * sizeof *lo->pool);
-  lo->rows = malloc(4 * m->n * sizeof *lo->rows);
-  if (lo->pool && lo->rows)
+  lo->weights = malloc(5 * fmi_lo_row_count(m->n) * sizeof *lo->weights);
+  if (lo->pool && lo->weights) {
+    lo->rows = lo->weights + fmi_lo_row_count(m->n);
     return FM_OK;
+  }
   free(lo->pool);
-  free(lo->rows);
+  free(lo->weights);
   fmi_message_set(self->message, "out of memory");
   return FM_ENOMEM;
 }
@@ -439,7 +440,7 @@ static fm_status ransac_scoring(fm_estimator *self, const fmi_matches *m,
 static void lo_free(fmi_lo_context *lo)
 {
   free(lo->pool);
-  free(lo->rows);
+  free(lo->weights);
 }
 
 /* The plane-and-parallax completion of the dominant homography scored at
@@ -779,10 +780,9 @@ fm_status fmi_robust_estimate(fm_estimator *self, fm_result *r,
                               fmi_normalized_F *est)
 {
   fmi_matches m;
-  /* Scratch of the steps: 3 n doubles (distances, their sorted copy, the
-   * local optimisation's row weights). */
+  /* Scratch of the steps: 2 n doubles (distances, their sorted copy). */
   size_t n = r->n ? r->n : 1;
-  double *scratch = malloc(3 * n * sizeof *scratch);
+  double *scratch = malloc(2 * n * sizeof *scratch);
   fm_status status;
   memset(&m, 0, sizeof m);
   /* The weights of these methods are the 0/1 inlier flags: the result

@@ -141,3 +141,14 @@ if(FM_VALGRIND AND NOT FM_SANITIZE AND NOT FM_FUZZ AND NOT FM_TSAN)
     endforeach()
   endif()
 endif()
+
+# Peak memory per match of every method through fmatrix (tests/memory_test.py;
+# bench/memory_scale.py for larger n), on the plain build only: the
+# sanitizers' and valgrind's own memory would be measured too.
+find_program(FM_PYTHON3 python3)
+if(FM_BUILD_CLI AND FM_PYTHON3 AND NOT FM_SANITIZE AND NOT FM_FUZZ AND
+   NOT FM_TSAN)
+  add_test(NAME memory_per_match
+    COMMAND ${FM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/memory_test.py
+            $<TARGET_FILE_DIR:fmatrix_tool> ${PROJECT_SOURCE_DIR})
+endif()

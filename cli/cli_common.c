@@ -251,29 +251,41 @@ int cli_read_numbers(const char *prog, const char *path, int columns,
   return ok;
 }
 
+/* The rows 'x1 y1 x2 y2' split into the two images' arrays: x2 copied
+ * out, x1 moved to the front of the rows (a forward move, each value to
+ * an index no larger than its own), which then shrink to it, so that the
+ * rows are never held twice. */
+static int split_rows(double *rows, size_t n, double **x1, double **x2)
+{
+  size_t i;
+  double *shrunk;
+  *x2 = malloc((n ? 2 * n : 1) * sizeof **x2);
+  if (!*x2)
+    return 0;
+  for (i = 0; i < n; i++) {
+    (*x2)[2 * i] = rows[4 * i + 2];
+    (*x2)[2 * i + 1] = rows[4 * i + 3];
+    rows[2 * i] = rows[4 * i];
+    rows[2 * i + 1] = rows[4 * i + 1];
+  }
+  shrunk = realloc(rows, (n ? 2 * n : 1) * sizeof *rows);
+  *x1 = shrunk ? shrunk : rows;
+  return 1;
+}
+
 int cli_read_matches(const char *prog, const char *path, cli_matches *out)
 {
   double *rows;
-  size_t i;
   out->n = 0;
   out->x1 = out->x2 = NULL;
   if (!cli_read_numbers(prog, path, 4, "x1 y1 x2 y2", NULL, &out->n, &rows))
     return 0;
-  out->x1 = malloc((out->n ? 2 * out->n : 1) * sizeof *out->x1);
-  out->x2 = malloc((out->n ? 2 * out->n : 1) * sizeof *out->x2);
-  if (!out->x1 || !out->x2) {
+  if (!split_rows(rows, out->n, &out->x1, &out->x2)) {
     free(rows);
-    cli_matches_free(out);
+    out->n = 0;
     cli_error(prog, "out of memory");
     return 0;
   }
-  for (i = 0; i < out->n; i++) {
-    out->x1[2 * i] = rows[4 * i];
-    out->x1[2 * i + 1] = rows[4 * i + 1];
-    out->x2[2 * i] = rows[4 * i + 2];
-    out->x2[2 * i + 1] = rows[4 * i + 3];
-  }
-  free(rows);
   return 1;
 }
 

@@ -186,8 +186,11 @@ struct fm_estimator {
 void fmi_estimate_message_keep(fm_estimator *self, const char *text);
 
 struct fm_result {
-  double *x1, *x2;     /* copies of the matches (n x 2 each) */
-  double *cov1, *cov2; /* copies of their covariances (n x 3), or NULL */
+  /* The matches (n x 2 each) and their covariances (n x 3, or NULL): the
+   * caller's arrays, only read, while the estimate runs; the result's own
+   * copies once it is returned (estimate.c). */
+  double *x1, *x2;
+  double *cov1, *cov2;
   int method;          /* FMI_METHOD_* */
   int linear;          /* the linear method run (the start of nonlinear) */
   int normalization;   /* FMI_NORM_* */

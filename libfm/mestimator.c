@@ -46,7 +46,7 @@ static double weight_of(int kind, double x)
 typedef struct irls {
   fmi_matches m;
   int residual, weight;
-  double *r, *w, *rows, *scratch; /* n each */
+  double *r, *rows, *scratch; /* n each */
 } irls;
 
 
@@ -69,14 +69,13 @@ static fm_status reweighted_step(irls *s, double F[9], double sigma)
   double R[81], sv[9], Vt[81];
   size_t i;
   for (i = 0; i < s->m.n; i++) {
-    double u1[2], u2[2], alg;
+    double u1[2], u2[2], alg, g, w;
     fmi_match_u(&s->m, i, u1, u2);
     alg = fabs(fmi_algebraic(F, u1, u2));
     /* r_i = alg_i / g_i, so the row u_i / g_i has residual r_i. */
-    double g = s->r[i] > 0 ? alg / s->r[i] : 0;
-    s->w[i] = sigma > 0 ? weight_of(s->weight, s->r[i] / sigma)
-                        : (s->r[i] == 0);
-    s->rows[i] = g > 0 ? sqrt(s->w[i]) / g : sqrt(s->w[i]);
+    g = s->r[i] > 0 ? alg / s->r[i] : 0;
+    w = sigma > 0 ? weight_of(s->weight, s->r[i] / sigma) : (s->r[i] == 0);
+    s->rows[i] = g > 0 ? sqrt(w) / g : sqrt(w);
   }
   fmi_design_reduce(s->m.n, s->m.x1, s->m.x2, s->m.T1, s->m.T2, s->rows, R);
   if (fmi_svd9(R, sv, Vt) != FM_OK)
@@ -150,7 +149,7 @@ fm_status fmi_m_estimate(fm_estimator *self, fm_result *r,
   irls s;
   size_t n = r->n ? r->n : 1;
   fm_status status;
-  double *work = malloc(4 * n * sizeof *work);
+  double *work = malloc(3 * n * sizeof *work);
   memset(&s, 0, sizeof s);
   r->inliers = malloc(n);
   r->weights = malloc(n * sizeof *r->weights);
@@ -162,9 +161,8 @@ fm_status fmi_m_estimate(fm_estimator *self, fm_result *r,
                      ? FMI_RES_SYMMETRIC : FMI_RES_SAMPSON;
     s.weight = (int)self->options[FMI_EST_WEIGHT].integer;
     s.r = work;
-    s.w = work + n;
-    s.rows = work + 2 * n;
-    s.scratch = work + 3 * n;
+    s.rows = work + n;
+    s.scratch = work + 2 * n;
     status = iterate(self, r, &s, est);
   } else if (status == FM_ENOMEM) {
     fmi_message_set(self->message, "out of memory");

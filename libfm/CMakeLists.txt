@@ -1,6 +1,7 @@
 set(FM_PUBLIC_HEADERS fmatrix.h fm_base.h fm_options.h fm_estimator.h
                       fm_geometry.h fm_synth.h fm_report.h fm_reconstruct.h)
-set(FM_SOURCES correction.c criteria.c estimate.c estimator.c geometry.c
+set(FM_SOURCES contrario.c correction.c criteria.c estimate.c estimator.c
+               geometry.c
                iterative.c linalg.c linear.c lm.c local_opt.c mestimator.c minimal.c mixture.c
                nlopt_min.c normalize.c options.c options_table.c param.c planar.c
                polynomial.c projection.c rank2.c refine.c result.c rng.c

@@ -128,30 +128,6 @@ static double inlier_sigma(const fm_result *r, const double F[9],
   return sqrt(sum / (double)(count - FMI_AFFINE_SAMPLE));
 }
 
-/* log C(n, k). */
-static double log_choose(double n, double k)
-{
-  return lgamma(n + 1) - lgamma(k + 1) - lgamma(n - k + 1);
-}
-
-/* log P(Binomial(n, p) >= k), summed from k up until the terms no longer
- * matter (they fall geometrically beyond the mean). */
-static double log_binomial_tail(double n, double k, double p)
-{
-  double first, sum = 0, j;
-  if (k <= 0 || p >= 1)
-    return 0;
-  first = log_choose(n, k) + k * log(p) + (n - k) * log1p(-p);
-  for (j = k; j <= n; j++) {
-    double term = exp(log_choose(n, j) + j * log(p) + (n - j) * log1p(-p) -
-                      first);
-    sum += term;
-    if (term < 1e-17 * sum)
-      break;
-  }
-  return first + log(sum);
-}
-
 /* The width, pixels, of the matches' bounding box in R^4 along the unit
  * normal of the pixel affine F. */
 static double box_width(const fm_result *r, const double F[9])
@@ -188,9 +164,9 @@ static double log_false_alarms(const fm_result *r, const double F[9],
    * 2 (FMI_AFFINE_BESIDE - 1) tau together. */
   p = beside / (FMI_AFFINE_BESIDE - 1) / (n - FMI_AFFINE_SAMPLE);
   p = fmin(1, fmax(p, width > 0 ? 2 * tau / width : 1));
-  return log_choose(n, FMI_AFFINE_SAMPLE) +
-         log_binomial_tail(n - FMI_AFFINE_SAMPLE,
-                           (double)count - FMI_AFFINE_SAMPLE, p);
+  return fmi_log_choose(n, FMI_AFFINE_SAMPLE) +
+         fmi_log_binomial_tail(n - FMI_AFFINE_SAMPLE,
+                               (double)count - FMI_AFFINE_SAMPLE, p);
 }
 
 /* Rounds of inliers and orthogonal regression from the search's F (pixels

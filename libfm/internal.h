@@ -582,6 +582,16 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
   u2[0] = m->T2[0] * m->x2[2 * i] + m->T2[2];
   u2[1] = m->T2[4] * m->x2[2 * i + 1] + m->T2[5];
 }
+/* A contrario tests (contrario.c): log C(n, k); log P(Binomial(n, p) >=
+ * k) (0, a tail of 1, at or below the mean); and the log of the expected
+ * number of F that matches without a common geometry would give with
+ * count matches (mask) as close to their epipolar lines as those of F
+ * (normalised coordinates). scratch: n doubles. */
+double fmi_log_choose(double n, double k);
+double fmi_log_binomial_tail(double n, double k, double p);
+double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
+                              const unsigned char *mask, size_t count,
+                              double *scratch);
 /* The scale of the images' content, pixels: 1 / T[0], the points' mean
  * distance to their centroid over sqrt(2) (the smaller image's). */
 double fmi_matches_scale(const fmi_matches *m);

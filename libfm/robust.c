@@ -643,11 +643,6 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
                            scratch, best, best_mask, sigma);
   if (winner == FM_ENOMEM)
     return winner;
-  /* A plane can have misled the sampling only when it holds half of the
-   * search's support; the best fit, which takes in every match of a real
-   * scene plane, counts its dominant plane's. */
-  if (best->loglik > -HUGE_VAL && 2 * best->on_plane < rep.best.support)
-    return winner;
   other = plane_parallax(self, m, fmax(tau, FMI_NOISE_SIGMAS * *sigma),
                          rep.best.support / 2, rep.drawn, scratch, &plane);
   if (other == FM_OK && plane.score < HUGE_VAL)
@@ -704,6 +699,25 @@ static double narrower_band(double tau, double cap, const ransac_fit *best,
   needed = FMI_NOISE_SIGMAS *
            (sigma > 0 ? fmin(sigma, best->sigma) : best->sigma);
   return tau > FMI_BAND_GROWTH * needed ? needed : 0;
+}
+
+/* FM_OK when the fit's inliers are more than matches without a common
+ * geometry would gather (random matches, say, which some F always fits
+ * within their noise): fewer than one such F expected a contrario;
+ * FM_EDEGENERATE with a message otherwise. */
+static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
+                               const ransac_fit *fit,
+                               const unsigned char *mask, double *scratch)
+{
+  double lfa = fmi_log_false_alarms_F(m, fit->F, mask, fit->inliers,
+                                      scratch);
+  if (lfa < 0)
+    return FM_OK;
+  fmi_message_set(self->message, "the %zu inliers of the best F are no more "
+                  "than chance gathers (%.3g such F expected from matches "
+                  "without a common geometry): the matches show no "
+                  "epipolar geometry", fit->inliers, exp(lfa));
+  return FM_EDEGENERATE;
 }
 
 /* The best fit (its mask in best_mask) into r. */
@@ -770,7 +784,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   }
   if (status != FM_ENOMEM && best.loglik > -HUGE_VAL) {
     install_fit(self, r, m, &best, best_mask);
-    status = FM_OK;
+    status = beyond_chance(self, m, &best, best_mask, scratch);
   } else if (status == FM_OK)
     status = first != FM_OK ? first : FM_EDEGENERATE;
   if (status == FM_ENOMEM)

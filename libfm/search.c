@@ -15,7 +15,7 @@
 
 /* Batches grow with the work done so that the adaptive stopping rule is
  * checked often at first and the thread start-up cost stays small. */
-#define FMI_BATCH_MIN 16
+#define FMI_BATCH_MIN 64
 #define FMI_BATCH_MAX 4096
 
 /* Verifying a match costs about 1 unit; solving a subsample about this

@@ -450,6 +450,38 @@ static void test_undetermined(void)
   }
 }
 
+/* Matches without any common geometry: some F always fits a few of them
+ * within their noise, and ransac must not report it. 5 random sets of
+ * each size, every one refused; and the same test keeps a scene with 80 %
+ * false matches. */
+static void test_no_geometry(void)
+{
+  static const size_t sizes[] = {30, 100, 400};
+  fm_estimator *e = fm_estimator_new();
+  fm_result *r = NULL;
+  size_t s, i;
+  int set;
+  for (s = 0; s < sizeof sizes / sizeof *sizes; s++)
+    for (set = 0; set < 5; set++) {
+      fmi_rng rng;
+      fmi_rng_init(&rng, 100 + (uint64_t)set, sizes[s]);
+      noisy.n = sizes[s];
+      for (i = 0; i < 2 * noisy.n; i++) {
+        noisy.x1[i] = (i % 2 ? 480 : 640) * fmi_rng_uniform(&rng);
+        noisy.x2[i] = (i % 2 ? 480 : 640) * fmi_rng_uniform(&rng);
+      }
+      CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r),
+                   FM_EDEGENERATE);
+      CHECK(r == NULL);
+      fm_result_free(r);
+      r = NULL;
+    }
+  CHECK(make_scene(&noisy, SCENE_GENERAL, 200, 1.0, 0.8, 4));
+  CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r), FM_OK);
+  fm_result_free(r);
+  fm_estimator_free(e);
+}
+
 /* The threshold guides the search only: from well below the noise to well
  * above it, ransac finds F to noise level (the 8-point fitted to the true
  * inliers is the yardstick). */
@@ -570,6 +602,7 @@ int main(void)
   test_dominant_plane();
   test_threshold_below_parallax_noise();
   test_undetermined();
+  test_no_geometry();
   test_threshold_insensitive();
   test_threshold_beyond_cap();
   test_sorted();

@@ -1,0 +1,77 @@
+/* A contrario tests (Moisan and Stival 2004): how many models of a given
+ * quality matches without any common geometry would yield. A model is
+ * found only when that expected number is below one. */
+#include <math.h>
+
+#include "internal.h"
+
+/* A false match falls within the band of an F as densely as beside it
+ * (between one and FMI_CHANCE_BESIDE bands away). */
+#define FMI_CHANCE_BESIDE 5.0
+
+double fmi_log_choose(double n, double k)
+{
+  return lgamma(n + 1) - lgamma(k + 1) - lgamma(n - k + 1);
+}
+
+double fmi_log_binomial_tail(double n, double k, double p)
+{
+  double first, sum = 0, j;
+  if (k <= 0 || p >= 1)
+    return 0;
+  if (!(p > 0))
+    return -HUGE_VAL;
+  /* At or below the mean the tail is about one half or more; 0 (a tail
+   * of 1) bounds it, and the terms would rise for a long way. */
+  if (k <= n * p)
+    return 0;
+  first = fmi_log_choose(n, k) + k * log(p) + (n - k) * log1p(-p);
+  /* Beyond the mean the terms fall geometrically. */
+  for (j = k; j <= n; j++) {
+    double term = exp(fmi_log_choose(n, j) + j * log(p) +
+                      (n - j) * log1p(-p) - first);
+    sum += term;
+    if (term < 1e-17 * sum)
+      break;
+  }
+  return first + log(sum);
+}
+
+/* The larger side of the bounding box of image 2's points, pixels. */
+static double image2_extent(const fmi_matches *m)
+{
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  size_t i;
+  int k;
+  for (i = 0; i < m->n; i++)
+    for (k = 0; k < 2; k++) {
+      lo[k] = fmin(lo[k], m->x2[2 * i + k]);
+      hi[k] = fmax(hi[k], m->x2[2 * i + k]);
+    }
+  return fmax(hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
+                              const unsigned char *mask, size_t count,
+                              double *scratch)
+{
+  double band = 0, beside = 0, extent = image2_extent(m), p, n = (double)m->n;
+  size_t i;
+  fmi_sampson_distances(m, F, scratch);
+  for (i = 0; i < m->n; i++)
+    if (mask[i])
+      band = fmax(band, scratch[i]);
+  for (i = 0; i < m->n; i++)
+    beside += scratch[i] > band && scratch[i] <= FMI_CHANCE_BESIDE * band;
+  /* Distances up to b from a line make a strip 2 b wide, those beside it
+   * two strips 2 (FMI_CHANCE_BESIDE - 1) b wide together; and a match
+   * spread evenly over image 2 lands in the strip at least as often as
+   * 2 b over the larger side of the points' box. */
+  p = beside / (FMI_CHANCE_BESIDE - 1) / (n - FMI_SAMPLE_SIZE);
+  p = fmin(1, fmax(p, extent > 0 ? 2 * band / extent : 1));
+  /* C(n, 7) subsamples of up to three solutions each could have drawn it;
+   * the n - 7 matches outside a subsample fall in the band with p. */
+  return fmi_log_choose(n, FMI_SAMPLE_SIZE) + log(3.0) +
+         fmi_log_binomial_tail(n - FMI_SAMPLE_SIZE,
+                               (double)count - FMI_SAMPLE_SIZE, p);
+}

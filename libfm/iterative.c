@@ -42,6 +42,13 @@ fm_status fmi_refine_iterative(const fmi_problem *pb,
   double *w = malloc((pb->n ? pb->n : 1) * sizeof *w);
   double R[81], s[9], Vt[81], G[9], best[9], cost;
   int it, settled = 0;
+  /* The design matrix below takes the first n matches, not an index. */
+  if (pb->idx) {
+    free(w);
+    fmi_message_set(msg, "criterion iterative-linear takes no index of "
+                    "the matches");
+    return FM_EINVAL;
+  }
   if (!w) {
     fmi_message_set(msg, "out of memory");
     return FM_ENOMEM;

@@ -132,6 +132,14 @@ fm_status fmi_refine_result(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
+  /* The scaled covariances are those of the first n matches, not of an
+   * index of them. */
+  if (r->cov1 && idx) {
+    free(work);
+    fmi_message_set(self->message, "covariances of an indexed subset of "
+                    "the matches are not supported");
+    return FM_EINVAL;
+  }
   if (!(s1 > 0) || !(s2 > 0) || fmi_normalized_F_in(est, T1, T2, Fn) != FM_OK) {
     free(work);
     fmi_message_set(self->message, "cannot normalise the points");

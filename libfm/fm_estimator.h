@@ -239,8 +239,9 @@ FM_API int fm_estimator_reads(const fm_estimator *self, const char *name);
  * "iterative-linear", which is its own algorithm), how the minimisation
  * ended (FM_CONVERGED, FM_STOP_GRADIENT, FM_STOP_MAXEVAL or
  * FM_STOP_PRECISION; FM_OK when nothing was minimised, FM_EINVAL for a
- * NULL result), its iterations, evaluations of the criterion and switches
- * of parameterisation map, and the criterion's cost (sum of squared
+ * NULL result), its iterations (for optimizer "minpack", the Jacobians
+ * it used), evaluations of the criterion and switches of parameterisation
+ * map, and the criterion's cost (sum of squared
  * residuals over the matches minimised, pixels^2) at the start and at the
  * end (NaN when nothing was minimised). */
 FM_API const char *fm_result_criterion(const fm_result *self);

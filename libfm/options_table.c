@@ -154,9 +154,10 @@ static const fmi_option_def estimator_options[FMI_EST_COUNT] = {
     "uncertainty", FM_OPTION_CHOICE, "none", "none|analytic|statistical",
     "covariance of F and of the epipoles (Sect. 3.8): none, analytic "
     "(first-order propagation through the minimised criterion, 3.8.2; "
-    "method nonlinear but with criterion iterative-linear, and lmeds and "
-    "ransac with a refine criterion, over their inliers; not the reweighted "
-    "8-point solves, which stop near a minimum, not on it) or statistical "
+    "method nonlinear with any criterion except iterative-linear, and "
+    "lmeds and ransac with a refine criterion, over their inliers; not the "
+    "reweighted 8-point solves, which stop near a minimum, not on it) or "
+    "statistical "
     "(the estimate repeated on uncertainty-runs perturbations of the "
     "matches, 3.8.1; every method)",
     NULL},

@@ -171,8 +171,9 @@
 %   uncertainty     none|analytic|statistical (default none)
 %                   covariance of F and the epipoles (Sect. 3.8) in
 %                   info.uncertainty: analytic (first order through the
-%                   minimised criterion; nonlinear but with criterion
-%                   iterative-linear, lmeds and ransac over their inliers)
+%                   minimised criterion; nonlinear with any criterion
+%                   except iterative-linear, lmeds and ransac over their
+%                   inliers)
 %                   or statistical (re-estimation
 %                   on perturbed matches; lmeds and ransac re-run their
 %                   refinement on their inliers).

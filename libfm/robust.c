@@ -577,10 +577,29 @@ typedef struct ransac_fit {
   int stop;
 } ransac_fit;
 
+/* FM_OK when the fit's inliers are more than matches without a common
+ * geometry would gather (random matches, say, which some F always fits
+ * within their noise): fewer than one such F expected a contrario;
+ * FM_EDEGENERATE with a message otherwise. */
+static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
+                               const double F[9], const unsigned char *mask,
+                               size_t count, double *scratch)
+{
+  double lfa = fmi_log_false_alarms_F(m, F, mask, count, scratch);
+  if (lfa < 0)
+    return FM_OK;
+  fmi_message_set(self->message, "the %zu inliers of the best F are no more "
+                  "than chance gathers (%.3g such F expected from matches "
+                  "without a common geometry): the matches show no "
+                  "epipolar geometry", count, exp(lfa));
+  return FM_EDEGENERATE;
+}
+
 /* The inliers of start (the mixture's EM started at half the threshold),
  * their noise into *sigma; kept in *best (mask in best_mask) when their
- * log-likelihood exceeds best's by more than margin and they determine F
- * (a dominant plane's own inliers, say, do not: then another fit may). */
+ * log-likelihood exceeds best's by more than margin, they are more than
+ * chance gathers, and they determine F (a dominant plane's own inliers,
+ * say, do not: then another fit may). */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
                                  const fmi_hypothesis *start, double tau,
@@ -606,8 +625,10 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   fit.stop = stop;
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
-  status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
   fit.inliers = fm_result_inlier_count(r);
+  status = beyond_chance(self, m, fit.F, r->inliers, fit.inliers, scratch);
+  if (status == FM_OK)
+    status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;
@@ -701,25 +722,6 @@ static double narrower_band(double tau, double cap, const ransac_fit *best,
   return tau > FMI_BAND_GROWTH * needed ? needed : 0;
 }
 
-/* FM_OK when the fit's inliers are more than matches without a common
- * geometry would gather (random matches, say, which some F always fits
- * within their noise): fewer than one such F expected a contrario;
- * FM_EDEGENERATE with a message otherwise. */
-static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
-                               const ransac_fit *fit,
-                               const unsigned char *mask, double *scratch)
-{
-  double lfa = fmi_log_false_alarms_F(m, fit->F, mask, fit->inliers,
-                                      scratch);
-  if (lfa < 0)
-    return FM_OK;
-  fmi_message_set(self->message, "the %zu inliers of the best F are no more "
-                  "than chance gathers (%.3g such F expected from matches "
-                  "without a common geometry): the matches show no "
-                  "epipolar geometry", fit->inliers, exp(lfa));
-  return FM_EDEGENERATE;
-}
-
 /* The best fit (its mask in best_mask) into r. */
 static void install_fit(fm_estimator *self, fm_result *r,
                         const fmi_matches *m, const ransac_fit *best,
@@ -784,7 +786,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   }
   if (status != FM_ENOMEM && best.loglik > -HUGE_VAL) {
     install_fit(self, r, m, &best, best_mask);
-    status = beyond_chance(self, m, &best, best_mask, scratch);
+    status = FM_OK;
   } else if (status == FM_OK)
     status = first != FM_OK ? first : FM_EDEGENERATE;
   if (status == FM_ENOMEM)

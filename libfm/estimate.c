@@ -484,6 +484,63 @@ static void free_borrowing(fm_result *r)
   fm_result_free(r);
 }
 
+/* The centre c of T = [W, -W c; 0 0 1] and W (T without its translation). */
+static void split_translation(const double T[9], double c[2], double W[9])
+{
+  double det = T[0] * T[4] - T[1] * T[3];
+  c[0] = -(T[4] * T[2] - T[1] * T[5]) / det;
+  c[1] = -(T[0] * T[5] - T[3] * T[2]) / det;
+  memcpy(W, T, 9 * sizeof *W);
+  W[2] = W[5] = 0;
+}
+
+/* F in pixels holds the estimate when the matches' distances under it are
+ * those under the estimate itself, computed in coordinates centred on the
+ * points (exact but for rounding): far from the origin, x2^T F x1 sums
+ * terms that cancel, and the rounding of F's entries alone can move the
+ * distances by the (offset / spread)^2 times epsilon times the spread. Of
+ * the matches of nonzero weight, no distance may move by more than a
+ * tenth of their RMS plus 1e-4 of the spread (noise-free matches). */
+static fm_status pixel_F_holds(fm_estimator *self, const fm_result *r,
+                               const fmi_normalized_F *est)
+{
+  double c1[2], c2[2], W1[9], W2[9], Fc[9], moved = 0, sum = 0, count = 0;
+  double spread, offset = 0;
+  size_t i;
+  split_translation(est->T1, c1, W1);
+  split_translation(est->T2, c2, W2);
+  fmi_transpose3(W2, W2);
+  fmi_mul3(W2, est->F, Fc);
+  fmi_mul3(Fc, W1, Fc);
+  if (fm_normalize_F(Fc, Fc) != FM_OK)
+    return FM_OK; /* rank and epipoles are judged elsewhere */
+  spread = fmax(1 / sqrt(fabs(W1[0] * W1[4] - W1[1] * W1[3])),
+                1 / sqrt(fabs(W2[0] * W2[4] - W2[1] * W2[3])));
+  for (i = 0; i < r->n; i++) {
+    double y1[2], y2[2], d;
+    if (fmi_result_weight(r, i) == 0)
+      continue;
+    y1[0] = r->x1[2 * i] - c1[0];
+    y1[1] = r->x1[2 * i + 1] - c1[1];
+    y2[0] = r->x2[2 * i] - c2[0];
+    y2[1] = r->x2[2 * i + 1] - c2[1];
+    d = fabs(fmi_sampson(Fc, y1, y2));
+    moved = fmax(moved, fabs(fabs(fmi_sampson(r->F[0], &r->x1[2 * i],
+                                              &r->x2[2 * i])) - d));
+    sum += d * d;
+    count++;
+    offset = fmax(offset, fmax(fabs(r->x1[2 * i]), fabs(r->x2[2 * i])));
+  }
+  if (!(count > 0) || moved <= 0.1 * sqrt(sum / count) + 1e-4 * spread)
+    return FM_OK;
+  fmi_message_set(self->message, "F in pixels cannot hold the estimate: "
+                  "for points %.3g px from the origin, spread over %.3g px, "
+                  "rounding F moves their distances by %.3g px (RMS %.3g "
+                  "px): shift the coordinates toward the origin",
+                  offset, spread, moved, sqrt(sum / count));
+  return FM_ENUMERIC;
+}
+
 /* fm_estimate_weighted on self, a private copy of the caller's estimator:
  * its message is this call's. */
 static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
@@ -536,6 +593,8 @@ static fm_status estimate(fm_estimator *self, size_t n, const double *x1,
                     "matches are degenerate");
     status = FM_EDEGENERATE;
   }
+  if (status == FM_OK)
+    status = pixel_F_holds(self, r, &est);
   if (status == FM_OK)
     status = fmi_uncertainty_compute(self, r);
   if (status == FM_OK && fmi_gric_diagnose(r, &est) != FM_OK) {

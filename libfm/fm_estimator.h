@@ -171,7 +171,10 @@ FM_API const char *fm_estimator_message(const fm_estimator *self);
  * 3e-154, where squares overflow or underflow), FM_ENUMERIC, FM_ENOMEM.
  * Far from the origin, F in pixels is only as good as its entries' rounding
  * allows (at 1e8 px from points spread over 200 px, about 1e-4 px); the
- * epipoles are computed where F is well scaled. */
+ * epipoles are computed where F is well scaled. When that rounding moves
+ * the distances of the matches (those of nonzero weight) by more than a
+ * tenth of their RMS under the estimate plus 1e-4 of their spread, F is
+ * refused: FM_ENUMERIC (at 1e11 px, say, it errs by 100 px and more). */
 FM_API fm_status fm_estimate(fm_estimator *self, size_t n, const double *x1,
                              const double *x2, fm_result **result);
 

@@ -136,6 +136,38 @@ static void out_of_range(void)
   refused(x1, x2, s.n, "identical to double precision");
 }
 
+/* Far enough from the origin that F in pixels cannot hold the estimate:
+ * refused (FM_ENUMERIC) by every method that returns F at all, never an F
+ * that misses its own matches (at 1e12 px it missed them by 1e4 px, at
+ * 1e15 px by 1e10 px, with exit 0). Noisy matches, 0.3 px. */
+static void beyond_pixel_F(void)
+{
+  static scene s;
+  static double x1[2 * 50], x2[2 * 50];
+  static const double offsets[] = {1e10, 1e12, 1e15};
+  static const char *const all[] = {"7point", "8point", "8point-fixed",
+                                    "rank2", "nonlinear", "m-estimator",
+                                    "lmeds", "ransac"};
+  size_t m, k;
+  CHECK(make_scene(&s, SCENE_GENERAL, 50, 0.3, 0, 8));
+  for (k = 0; k < sizeof offsets / sizeof *offsets; k++) {
+    transform(&s, 1, offsets[k], x1, x2);
+    for (m = 0; m < sizeof all / sizeof *all; m++) {
+      fm_estimator *e = fm_estimator_new();
+      fm_result *r = NULL;
+      fm_status status;
+      fm_estimator_set_string(e, "method", all[m]);
+      status = fm_estimate(e, s.n, x1, x2, &r);
+      CHECK(status == FM_ENUMERIC || status == FM_EDEGENERATE);
+      if (status == FM_ENUMERIC)
+        CHECK(strstr(fm_estimator_message(e), "cannot hold") != NULL);
+      CHECK(r == NULL);
+      fm_result_free(r);
+      fm_estimator_free(e);
+    }
+  }
+}
+
 int main(void)
 {
   far_coordinates(1, 0, 1e-6);
@@ -145,5 +177,6 @@ int main(void)
   far_coordinates(1, 1e8, 1e-3);
   far_coordinates(1e-3, -1e5, 1e-3);
   out_of_range();
+  beyond_pixel_F();
   return test_finish("test_range");
 }

@@ -1,4 +1,4 @@
-add_library(fm_cli_common STATIC cli_common.c cli_uncertainty.c)
+add_library(fm_cli_common STATIC cli_common.c cli_paths.c cli_uncertainty.c)
 target_link_libraries(fm_cli_common PUBLIC fmatrix PRIVATE fm_warnings)
 if(FM_LIBM)
   target_link_libraries(fm_cli_common PUBLIC m)

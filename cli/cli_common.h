@@ -97,6 +97,10 @@ int cli_check_options_read(const char *prog, const fm_estimator *e,
 int cli_value_option(const char *prog, const char *name, const char *what,
                      int argc, char **argv, int *i, const char **value);
 
+/* 1 when the paths a and b (either may be NULL) name the same file: equal
+ * strings, or one existing file reached both ways (cli_paths.c). */
+int cli_same_file(const char *a, const char *b);
+
 /* Returns 1 when arg is the flag "--NAME", 0 when it is another argument,
  * and -1 (after printing an error) for "--NAME=VALUE": a flag takes no
  * value. */

@@ -165,6 +165,17 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
               "--mask, --covariances, --verbose or --reconstruct");
     return CLI_EXIT_USAGE;
   }
+  if (opts->mask && strcmp(opts->mask, "-") == 0) {
+    cli_error(prog, "--mask needs a file name, not '-': standard output "
+              "carries F");
+    return CLI_EXIT_USAGE;
+  }
+  if (opts->mask && (cli_same_file(opts->mask, opts->path) ||
+                     cli_same_file(opts->mask, opts->covariances))) {
+    cli_error(prog, "--mask %s is also an input: it would be overwritten",
+              opts->mask);
+    return CLI_EXIT_USAGE;
+  }
   if ((i = check_triangulation(opts)) >= 0)
     return i;
   /* The batch spreads its pairs over option threads, whatever the method. */

@@ -62,6 +62,10 @@ static int parse_args(int argc, char **argv, fm_synth *s, run_options *opts)
       return CLI_EXIT_USAGE;
     }
   }
+  if (cli_same_file(opts->F_path, opts->mask_path)) {
+    cli_error(prog, "--F and --mask name one file: give each its own");
+    return CLI_EXIT_USAGE;
+  }
   return -1;
 }
 

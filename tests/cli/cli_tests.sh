@@ -450,6 +450,13 @@ batch)
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
   run "$fmatrix" --batch list.txt --batch list2.txt; expect_code 2; expect_err "option --batch given twice"; expect_no_stdout
+  cp p1.txt own.txt
+  run "$fmatrix" --mask own.txt own.txt; expect_code 2; expect_err "is also an input"
+  cmp -s p1.txt own.txt || fail "--mask overwrote its input"
+  ln -sf own.txt link.txt
+  run "$fmatrix" --mask link.txt own.txt; expect_code 2; expect_err "is also an input"
+  run "$fmatrix" --mask - own.txt; expect_code 2; expect_err "not '-'"; expect_no_stdout
+  run "$fmsynth" --F same.txt --mask same.txt; expect_code 2; expect_err "name one file"
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
   printf 'p1.txt\np1.txt\0junk\n' > nul.txt
   run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout

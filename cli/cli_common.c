@@ -531,17 +531,48 @@ void cli_json_matrix3(FILE *out, const double M[9])
   fputc(']', out);
 }
 
+/* The length of the well-formed UTF-8 sequence at p (RFC 3629: no
+ * overlong forms, surrogates or code points beyond U+10FFFF), 0 if none. */
+static int utf8_length(const unsigned char *p)
+{
+  int len, k;
+  unsigned long code;
+  if (p[0] < 0x80)
+    return 1;
+  if (p[0] >= 0xc2 && p[0] <= 0xdf)
+    len = 2, code = p[0] & 0x1f;
+  else if (p[0] >= 0xe0 && p[0] <= 0xef)
+    len = 3, code = p[0] & 0x0f;
+  else if (p[0] >= 0xf0 && p[0] <= 0xf4)
+    len = 4, code = p[0] & 0x07;
+  else
+    return 0;
+  for (k = 1; k < len; k++) {
+    if ((p[k] & 0xc0) != 0x80)
+      return 0;
+    code = (code << 6) | (p[k] & 0x3f);
+  }
+  if ((len == 3 && (code < 0x800 || (code >= 0xd800 && code <= 0xdfff))) ||
+      (len == 4 && (code < 0x10000 || code > 0x10ffff)))
+    return 0;
+  return len;
+}
+
 void cli_json_string(FILE *out, const char *text)
 {
-  const unsigned char *p;
+  const unsigned char *p = (const unsigned char *)text;
   fputc('"', out);
-  for (p = (const unsigned char *)text; *p; p++) {
+  while (*p) {
+    int len = utf8_length(p);
     if (*p == '"' || *p == '\\')
       fprintf(out, "\\%c", *p);
     else if (*p < 0x20)
       fprintf(out, "\\u%04x", *p);
+    else if (len == 0) /* not UTF-8 (a file name, say): U+FFFD */
+      fputs("\\ufffd", out);
     else
-      fputc(*p, out);
+      fwrite(p, 1, (size_t)len, out);
+    p += len > 0 ? len : 1;
   }
   fputc('"', out);
 }

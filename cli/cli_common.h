@@ -126,7 +126,8 @@ void cli_json_matrix3(FILE *out, const double M[9]);
 void cli_print_matrix3(FILE *out, const double M[9]);
 
 /* A JSON string: the text in quotes, with quotes, backslashes and control
- * characters escaped. */
+ * characters escaped, and each byte that is not part of well-formed UTF-8
+ * (a file name in another encoding, say) as U+FFFD. */
 void cli_json_string(FILE *out, const char *text);
 
 /* Opens the file path for writing; on failure prints "PROG: error: PATH:

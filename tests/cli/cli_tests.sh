@@ -450,6 +450,12 @@ batch)
   # Bad command lines.
   run "$fmatrix" --batch list.txt p1.txt; expect_code 2; expect_err "--batch takes its files from the list"
   run "$fmatrix" --batch list.txt --batch list2.txt; expect_code 2; expect_err "option --batch given twice"; expect_no_stdout
+  # Bytes that are not UTF-8 in a list: still JSON.
+  printf 'p1.txt --method \377\nno\377ne.txt\ncaf\303\251.txt\n' > latin.txt
+  run "$fmatrix" --batch latin.txt; expect_code 3
+  python3 -c 'import json, sys
+lines = [json.loads(l.decode("utf-8")) for l in open(sys.argv[1], "rb")]
+assert [l["file"] for l in lines] == ["p1.txt", "no\ufffdne.txt", "caf\u00e9.txt"], lines' out.txt || fail "--batch JSON of non-UTF-8 bytes: $(cat out.txt)"
   cp p1.txt own.txt
   run "$fmatrix" --mask own.txt own.txt; expect_code 2; expect_err "is also an input"
   cmp -s p1.txt own.txt || fail "--mask overwrote its input"

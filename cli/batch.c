@@ -63,23 +63,22 @@ static int read_list(const char *prog, const char *path, batch_list *list)
 {
   FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
   char *line = NULL;
-  size_t size = 0, capacity = 0, number = 0;
-  ssize_t len;
-  int ok = 1, nul = 0;
+  size_t size = 0, capacity = 0, number = 0, len;
+  int ok = 1, reported = 0, got = CLI_LINE_END;
   list->lines = NULL;
   list->count = 0;
   if (!f) {
     cli_error(prog, "%s: cannot read the list", path);
     return 0;
   }
-  while (ok && (len = getline(&line, &size, f)) >= 0) {
+  while (ok && (got = cli_read_line(f, &line, &size, &len)) == CLI_LINE_READ) {
     char **grown;
     number++;
     /* A NUL would cut the file name short: another file would be read. */
-    if (memchr(line, '\0', (size_t)len)) {
+    if (memchr(line, '\0', len)) {
       cli_error(prog, "%s:%zu: NUL byte: not a text list", path, number);
       ok = 0;
-      nul = 1;
+      reported = 1;
       break;
     }
     while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
@@ -100,11 +99,18 @@ static int read_list(const char *prog, const char *path, batch_list *list)
     else
       list->count++;
   }
-  if (ferror(f)) {
+  if (ok && got == CLI_LINE_TOO_LONG) {
+    cli_error(prog, "%s:%zu: line longer than %d bytes: not a list", path,
+              number + 1, CLI_MAX_LINE);
+    ok = 0;
+  } else if (ok && got == CLI_LINE_READ_ERROR) {
     cli_error(prog, "%s: cannot read the list: %s", path, strerror(errno));
     ok = 0;
-  } else if (!ok && !nul) {
+  } else if (!ok && !reported) {
     cli_error(prog, "out of memory");
+  } else if (ok && got == CLI_LINE_NO_MEMORY) {
+    cli_error(prog, "out of memory");
+    ok = 0;
   }
   free(line);
   if (f != stdin)

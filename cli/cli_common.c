@@ -38,15 +38,7 @@ void cli_error(const char *prog, const char *fmt, ...)
 
 /* ---- reading matches ------------------------------------------------------ */
 
-/* What read_line found. */
-enum { LINE_END, LINE_READ, LINE_TOO_LONG, LINE_NO_MEMORY, LINE_READ_ERROR };
-
-/* Reads one line, newline included, of at most CLI_MAX_LINE bytes into *buf
- * (grown as needed, always terminated) and its length into *len: NUL bytes
- * are kept, so that the caller can reject them (fgets would hide them). A
- * longer line is cut at the bound (LINE_TOO_LONG), so that an endless
- * stream without newlines (/dev/zero) ends. */
-static int read_line(FILE *f, char **buf, size_t *cap, size_t *len)
+int cli_read_line(FILE *f, char **buf, size_t *cap, size_t *len)
 {
   int c;
   *len = 0;
@@ -57,20 +49,20 @@ static int read_line(FILE *f, char **buf, size_t *cap, size_t *len)
       if (bigger > CLI_MAX_LINE + 1)
         bigger = CLI_MAX_LINE + 1;
       if (*len + 1 >= bigger)
-        return LINE_TOO_LONG;
+        return CLI_LINE_TOO_LONG;
       if (!(b = realloc(*buf, bigger)))
-        return LINE_NO_MEMORY;
+        return CLI_LINE_NO_MEMORY;
       *buf = b;
       *cap = bigger;
     }
     (*buf)[(*len)++] = (char)c;
     (*buf)[*len] = '\0';
     if (c == '\n')
-      return LINE_READ;
+      return CLI_LINE_READ;
   }
   if (ferror(f))
-    return LINE_READ_ERROR;
-  return *len > 0 ? LINE_READ : LINE_END;
+    return CLI_LINE_READ_ERROR;
+  return *len > 0 ? CLI_LINE_READ : CLI_LINE_END;
 }
 
 /* Checks that a line is text: no NUL or other control byte (tab, carriage
@@ -198,17 +190,17 @@ static int read_rows(const char *prog, FILE *f, const char *name,
   char *line = NULL, why[160];
   size_t cap = 0, rows_cap = 0, lineno = 0, len;
   int ok = 1, got;
-  while (ok && (got = read_line(f, &line, &cap, &len)) != LINE_END) {
+  while (ok && (got = cli_read_line(f, &line, &cap, &len)) != CLI_LINE_END) {
     double v[8];
     lineno++;
     ok = 0;
-    if (got == LINE_READ_ERROR)
+    if (got == CLI_LINE_READ_ERROR)
       cli_error(prog, "%s: cannot read: %s", name, strerror(errno));
-    else if (got == LINE_NO_MEMORY)
+    else if (got == CLI_LINE_NO_MEMORY)
       cli_error(prog, "%s:%zu: out of memory", name, lineno);
     else if (!is_text_line(line, len, why, sizeof why))
       cli_error(prog, "%s:%zu: %s", name, lineno, why);
-    else if (got == LINE_TOO_LONG)
+    else if (got == CLI_LINE_TOO_LONG)
       cli_error(prog, "%s:%zu: line longer than %d bytes", name, lineno,
                 CLI_MAX_LINE);
     else if ((got = parse_line(line, format, v, why, sizeof why)) < 0)

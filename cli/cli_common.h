@@ -97,6 +97,17 @@ int cli_check_options_read(const char *prog, const fm_estimator *e,
 int cli_value_option(const char *prog, const char *name, const char *what,
                      int argc, char **argv, int *i, const char **value);
 
+/* What cli_read_line found. */
+enum { CLI_LINE_END, CLI_LINE_READ, CLI_LINE_TOO_LONG, CLI_LINE_NO_MEMORY,
+       CLI_LINE_READ_ERROR };
+
+/* Reads one line, newline included, of at most CLI_MAX_LINE bytes into *buf
+ * (grown as needed, always terminated) and its length into *len: NUL bytes
+ * are kept, so that the caller can reject them (fgets would hide them). A
+ * longer line is cut at the bound (CLI_LINE_TOO_LONG), so that an endless
+ * stream without newlines (/dev/zero) ends. */
+int cli_read_line(FILE *f, char **buf, size_t *cap, size_t *len);
+
 /* 1 when the paths a and b (either may be NULL) name the same file: equal
  * strings, or one existing file reached both ways (cli_paths.c). */
 int cli_same_file(const char *a, const char *b);

@@ -467,6 +467,8 @@ assert [l["file"] for l in lines] == ["p1.txt", "no\ufffdne.txt", "caf\u00e9.txt
   printf 'p1.txt\np1.txt\0junk\n' > nul.txt
   run "$fmatrix" --batch nul.txt; expect_code 3; expect_err "nul.txt:2: NUL byte: not a text list"; expect_no_stdout
   run "$fmatrix" --batch /; expect_code 3; expect_err "/: cannot read the list"
+  # An endless line (it was read whole: gigabytes, then a hang).
+  run "$fmatrix" --batch /dev/zero; expect_code 3; expect_err "/dev/zero:1: line longer than 65536 bytes"; expect_no_stdout
   printf -- '-\n' > dash.txt
   run "$fmatrix" --batch dash.txt; expect_code 2
   grep -qF '"error": "a pair'"'"'s matches come from a file, not from standard input"' out.txt || fail "'-' in a list: $(cat out.txt)"

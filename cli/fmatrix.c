@@ -165,6 +165,12 @@ static int parse_args(int argc, char **argv, fm_estimator *e,
               "--mask, --covariances, --verbose or --reconstruct");
     return CLI_EXIT_USAGE;
   }
+  if (opts->covariances && strcmp(opts->covariances, "-") == 0 &&
+      (!opts->path || strcmp(opts->path, "-") == 0)) {
+    cli_error(prog, "the matches and --covariances cannot both come from "
+              "standard input");
+    return CLI_EXIT_USAGE;
+  }
   if (opts->mask && strcmp(opts->mask, "-") == 0) {
     cli_error(prog, "--mask needs a file name, not '-': standard output "
               "carries F");

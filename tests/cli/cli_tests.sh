@@ -462,6 +462,7 @@ assert [l["file"] for l in lines] == ["p1.txt", "no\ufffdne.txt", "caf\u00e9.txt
   ln -sf own.txt link.txt
   run "$fmatrix" --mask link.txt own.txt; expect_code 2; expect_err "is also an input"
   run "$fmatrix" --mask - own.txt; expect_code 2; expect_err "not '-'"; expect_no_stdout
+  run "$fmatrix" --covariances - - < own.txt; expect_code 2; expect_err "cannot both come from standard input"
   run "$fmsynth" --F same.txt --mask same.txt; expect_code 2; expect_err "name one file"
   run "$fmatrix" --batch nolist.txt; expect_code 3; expect_err "nolist.txt: cannot read the list"
   printf 'p1.txt\np1.txt\0junk\n' > nul.txt

@@ -9,9 +9,26 @@
  * (between one and FMI_CHANCE_BESIDE bands away). */
 #define FMI_CHANCE_BESIDE 5.0
 
+/* ln Gamma(x) for x >= 1: Stirling's series from x = 10 on (its error
+ * there is below 1e-12), Gamma(x) = Gamma(x + 1) / x below. C99's lgamma
+ * would do, but it sets the global signgam: two estimates on two threads
+ * would race. */
+static double log_gamma(double x)
+{
+  double shift = 0, z, z2;
+  while (x < 10) {
+    shift -= log(x);
+    x += 1;
+  }
+  z = 1 / x;
+  z2 = z * z;
+  return shift + (x - 0.5) * log(x) - x + 0.91893853320467274178 +
+         z * (1.0 / 12 - z2 * (1.0 / 360 - z2 * (1.0 / 1260 - z2 / 1680)));
+}
+
 double fmi_log_choose(double n, double k)
 {
-  return lgamma(n + 1) - lgamma(k + 1) - lgamma(n - k + 1);
+  return log_gamma(n + 1) - log_gamma(k + 1) - log_gamma(n - k + 1);
 }
 
 double fmi_log_binomial_tail(double n, double k, double p)

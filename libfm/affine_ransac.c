@@ -22,7 +22,7 @@
 
 /* Evidence against chance, a contrario (Moisan and Stival 2004): matches
  * without a common geometry fall within the threshold of a hyperplane as
- * densely as they lie beside it (between one and FMI_AFFINE_BESIDE
+ * densely as they lie beside it (between one and FMI_CHANCE_BESIDE
  * thresholds away), and at least as densely as if they were spread evenly
  * over the width of their bounding box along its normal. With that
  * probability p for each of the n - 4 matches not in a sample, over the
@@ -30,7 +30,6 @@
  * of hyperplanes that gather k or more matches by chance is
  * C(n, 4) P(Binomial(n - 4, p) >= k - 4). It must be below one (their
  * usual epsilon) for the inliers to count as found. */
-#define FMI_AFFINE_BESIDE 5.0
 #define FMI_AFFINE_LOG_FALSE_ALARMS 0.0
 
 /* The entries of F that vanish for affine cameras: F11, F12, F21, F22. */
@@ -154,19 +153,15 @@ static double box_width(const fm_result *r, const double F[9])
 static double log_false_alarms(const fm_result *r, const double F[9],
                                double tau, size_t count)
 {
-  double n = (double)r->n, beside = 0, width = box_width(r, F), p;
-  size_t i;
+  double width = box_width(r, F);
+  size_t i, beside = 0;
   for (i = 0; i < r->n; i++) {
     double d = fabs(fmi_sampson(F, &r->x1[2 * i], &r->x2[2 * i]));
-    beside += d > tau && d <= FMI_AFFINE_BESIDE * tau;
+    beside += d > tau && d <= FMI_CHANCE_BESIDE * tau;
   }
-  /* The band within the threshold is 2 tau wide, the two beside it
-   * 2 (FMI_AFFINE_BESIDE - 1) tau together. */
-  p = beside / (FMI_AFFINE_BESIDE - 1) / (n - FMI_AFFINE_SAMPLE);
-  p = fmin(1, fmax(p, width > 0 ? 2 * tau / width : 1));
-  return fmi_log_choose(n, FMI_AFFINE_SAMPLE) +
-         fmi_log_binomial_tail(n - FMI_AFFINE_SAMPLE,
-                               (double)count - FMI_AFFINE_SAMPLE, p);
+  /* The band within the threshold is 2 tau wide; one solution a sample. */
+  return fmi_log_false_alarms(r->n, FMI_AFFINE_SAMPLE, 1, count, beside,
+                              width > 0 ? 2 * tau / width : 1);
 }
 
 /* Rounds of inliers and orthogonal regression from the search's F (pixels

@@ -5,10 +5,6 @@
 
 #include "internal.h"
 
-/* A false match falls within the band of an F as densely as beside it
- * (between one and FMI_CHANCE_BESIDE bands away). */
-#define FMI_CHANCE_BESIDE 5.0
-
 /* ln Gamma(x) for x >= 1: Stirling's series from x = 10 on (its error
  * there is below 1e-12), Gamma(x) = Gamma(x + 1) / x below. C99's lgamma
  * would do, but it sets the global signgam: two estimates on two threads
@@ -26,12 +22,14 @@ static double log_gamma(double x)
          z * (1.0 / 12 - z2 * (1.0 / 360 - z2 * (1.0 / 1260 - z2 / 1680)));
 }
 
-double fmi_log_choose(double n, double k)
+/* log C(n, k). */
+static double log_choose(double n, double k)
 {
   return log_gamma(n + 1) - log_gamma(k + 1) - log_gamma(n - k + 1);
 }
 
-double fmi_log_binomial_tail(double n, double k, double p)
+/* log P(Binomial(n, p) >= k); 0 (a tail of 1) at or below the mean. */
+static double log_binomial_tail(double n, double k, double p)
 {
   double first, sum = 0, j;
   if (k <= 0 || p >= 1)
@@ -42,10 +40,10 @@ double fmi_log_binomial_tail(double n, double k, double p)
    * of 1) bounds it, and the terms would rise for a long way. */
   if (k <= n * p)
     return 0;
-  first = fmi_log_choose(n, k) + k * log(p) + (n - k) * log1p(-p);
+  first = log_choose(n, k) + k * log(p) + (n - k) * log1p(-p);
   /* Beyond the mean the terms fall geometrically. */
   for (j = k; j <= n; j++) {
-    double term = exp(fmi_log_choose(n, j) + j * log(p) +
+    double term = exp(log_choose(n, j) + j * log(p) +
                       (n - j) * log1p(-p) - first);
     sum += term;
     if (term < 1e-17 * sum)
@@ -68,27 +66,35 @@ static double image2_extent(const fmi_matches *m)
   return fmax(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
+double fmi_log_false_alarms(size_t n, int sample, double solutions,
+                            size_t count, size_t beside, double least)
+{
+  double rest = (double)n - sample;
+  /* The band is as wide as one strip beside it, and the two strips make
+   * FMI_CHANCE_BESIDE - 1 of its width together. */
+  double p = fmin(1, fmax((double)beside / (FMI_CHANCE_BESIDE - 1) / rest,
+                          least));
+  /* C(n, sample) samples could have drawn the model; the matches outside
+   * one fall in its band with probability p. */
+  return log_choose((double)n, sample) + log(solutions) +
+         log_binomial_tail(rest, (double)count - sample, p);
+}
+
 double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
                               const unsigned char *mask, size_t count,
                               double *scratch)
 {
-  double band = 0, beside = 0, extent = image2_extent(m), p, n = (double)m->n;
-  size_t i;
+  double band = 0, extent = image2_extent(m);
+  size_t i, beside = 0;
   fmi_sampson_distances(m, F, scratch);
   for (i = 0; i < m->n; i++)
     if (mask[i])
       band = fmax(band, scratch[i]);
   for (i = 0; i < m->n; i++)
     beside += scratch[i] > band && scratch[i] <= FMI_CHANCE_BESIDE * band;
-  /* Distances up to b from a line make a strip 2 b wide, those beside it
-   * two strips 2 (FMI_CHANCE_BESIDE - 1) b wide together; and a match
-   * spread evenly over image 2 lands in the strip at least as often as
-   * 2 b over the larger side of the points' box. */
-  p = beside / (FMI_CHANCE_BESIDE - 1) / (n - FMI_SAMPLE_SIZE);
-  p = fmin(1, fmax(p, extent > 0 ? 2 * band / extent : 1));
-  /* C(n, 7) subsamples of up to three solutions each could have drawn it;
-   * the n - 7 matches outside a subsample fall in the band with p. */
-  return fmi_log_choose(n, FMI_SAMPLE_SIZE) + log(3.0) +
-         fmi_log_binomial_tail(n - FMI_SAMPLE_SIZE,
-                               (double)count - FMI_SAMPLE_SIZE, p);
+  /* Distances up to b from a line make a strip 2 b wide: a match spread
+   * evenly over image 2 lands in it at least as often as 2 b over the
+   * larger side of the points' box. Up to three solutions a subsample. */
+  return fmi_log_false_alarms(m->n, FMI_SAMPLE_SIZE, 3, count, beside,
+                              extent > 0 ? 2 * band / extent : 1);
 }

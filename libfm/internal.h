@@ -582,13 +582,19 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
   u2[0] = m->T2[0] * m->x2[2 * i] + m->T2[2];
   u2[1] = m->T2[4] * m->x2[2 * i + 1] + m->T2[5];
 }
-/* A contrario tests (contrario.c): log C(n, k); log P(Binomial(n, p) >=
- * k) (0, a tail of 1, at or below the mean); and the log of the expected
- * number of F that matches without a common geometry would give with
- * count matches (mask) as close to their epipolar lines as those of F
- * (normalised coordinates). scratch: n doubles. */
-double fmi_log_choose(double n, double k);
-double fmi_log_binomial_tail(double n, double k, double p);
+/* A contrario tests (contrario.c, Moisan and Stival 2004). A false match
+ * falls within the band of a model as densely as beside it, between one
+ * and FMI_CHANCE_BESIDE bands away. fmi_log_false_alarms: the log of the
+ * expected number of models, each from one of the C(n, sample) samples
+ * with up to `solutions` solutions, that gather count of the n matches in
+ * their band by chance, when `beside` matches lie beside it and a match
+ * lands in the band with probability at least `least`.
+ * fmi_log_false_alarms_F: the same for the 7-point F (normalised
+ * coordinates) with count matches (mask) as close to their epipolar lines
+ * as those of F. scratch: n doubles. */
+#define FMI_CHANCE_BESIDE 5.0
+double fmi_log_false_alarms(size_t n, int sample, double solutions,
+                            size_t count, size_t beside, double least);
 double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
                               const unsigned char *mask, size_t count,
                               double *scratch);

@@ -17,6 +17,9 @@
  * checked often at first and the thread start-up cost stays small. */
 #define FMI_BATCH_MIN 64
 #define FMI_BATCH_MAX 4096
+/* The first batch runs in rounds of this many subsamples, the SPRT
+ * re-designed after each; the first round, the pilot, is scored in full. */
+#define FMI_PILOT 8
 
 /* Verifying a match costs about 1 unit; solving a subsample about this
  * many (the t_M of the SPRT, measured on the kernel); m_S: hypotheses per
@@ -73,6 +76,9 @@ typedef struct worker {
   long long first, last;  /* subsamples first .. last - 1 */
   double bound;           /* the best score before the batch */
   double *scratch;        /* n doubles */
+  /* In the pilot: the support of hypothesis s of subsample k at
+   * [k * FM_MAX_SOLUTIONS + s]; NULL otherwise. */
+  size_t *supports;
   fmi_hypothesis best;
   long long degenerate;
   fmi_score_tally tally;  /* over the hypotheses the SPRT rejected */
@@ -199,6 +205,8 @@ static void *run_worker(void *arg)
           (!w->cfg->solve && !orientation_consistent(m, Fn[s], idx)))
         continue;
       score = fmi_score(&w->score, m, F, bound, w->scratch, &support, &tally);
+      if (w->supports && score < HUGE_VAL)
+        w->supports[k * FM_MAX_SOLUTIONS + s] = support;
       if (tally.rejected && w->score.sprt_A > 1) {
         w->tally.verified += tally.verified;
         w->tally.consistent += tally.consistent;
@@ -247,6 +255,31 @@ static void update_sprt(fmi_score_config *score, const fmi_score_tally *t,
   score->sprt_delta = delta;
   score->sprt_epsilon = epsilon;
   score->sprt_A = fmi_sprt_threshold(delta, epsilon);
+}
+
+/* The SPRT for the rest of the first batch, from the pilot's hypotheses
+ * (supports, SIZE_MAX where none was scored): delta the median share of
+ * matches consistent with them (nearly all are bad models whenever the
+ * test can pay), epsilon the best's. A prior guess of delta cannot serve:
+ * how many matches a bad model gathers depends on the band and on how the
+ * matches spread, and a guess below it leaves the test rejecting nothing
+ * (Chum-Matas 2008 estimate both as the search goes). The prior guess
+ * stays when the pilot scored fewer than 3 hypotheses. */
+static void design_sprt(fmi_score_config *score,
+                        const size_t supports[FMI_PILOT * FM_MAX_SOLUTIONS],
+                        const fmi_hypothesis *best, size_t n)
+{
+  double seen[FMI_PILOT * FM_MAX_SOLUTIONS];
+  size_t i, count = 0, slots = FMI_PILOT * FM_MAX_SOLUTIONS;
+  fmi_score_tally none = {0, 0, 0};
+  for (i = 0; i < slots; i++)
+    if (supports[i] != SIZE_MAX)
+      seen[count++] = (double)supports[i];
+  if (count < 3)
+    return;
+  score->sprt_delta =
+      fmax(1e-4, fmi_select(seen, count, count / 2) / (double)n);
+  update_sprt(score, &none, best, n);
 }
 
 static fm_status run_batch(worker *workers, int threads, long long first,
@@ -331,6 +364,42 @@ static void free_workers(worker *workers, int threads)
   free(workers);
 }
 
+/* All but the last round of a first batch of size subsamples, merged
+ * into out: the pilot (subsamples 0 .. FMI_PILOT - 1 scored in full, the
+ * SPRT in score designed from them), then rounds of FMI_PILOT, each
+ * re-designing the test from the best hypothesis so far (Chum-Matas 2008
+ * do so at every new best; in one batch the test could not improve, and
+ * with a pessimistic epsilon it rejects few). Returns the first subsample
+ * of the last round, which the caller runs. */
+static long long run_first_rounds(worker *workers, int threads,
+                                  const fmi_matches *m, long long size,
+                                  fmi_score_config *score,
+                                  fmi_search_report *out,
+                                  fmi_score_tally *tally)
+{
+  size_t supports[FMI_PILOT * FM_MAX_SOLUTIONS], i;
+  fmi_score_config full = *score;
+  int t;
+  for (i = 0; i < FMI_PILOT * FM_MAX_SOLUTIONS; i++)
+    supports[i] = SIZE_MAX;
+  full.sprt_A = 0;
+  reset_workers(workers, threads, out, &full);
+  for (t = 0; t < threads; t++)
+    workers[t].supports = supports;
+  run_batch(workers, threads, 0, FMI_PILOT);
+  for (t = 0; t < threads; t++)
+    workers[t].supports = NULL;
+  merge_batch(workers, threads, out, tally);
+  design_sprt(score, supports, &out->best, m->n);
+  for (i = FMI_PILOT; (long long)i + FMI_PILOT < size; i += FMI_PILOT) {
+    reset_workers(workers, threads, out, score);
+    run_batch(workers, threads, (long long)i, (long long)i + FMI_PILOT);
+    merge_batch(workers, threads, out, tally);
+    update_sprt(score, tally, &out->best, m->n);
+  }
+  return (long long)i;
+}
+
 /* The order in which the scorer verifies the matches: a permutation drawn
  * from the seed, so that the SPRT sees a fair sample of them first however
  * the input is sorted (outliers first, say). */
@@ -375,13 +444,16 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
   out->best.sample = -1;
   out->stop = FMI_STOP_ALL_DRAWN;
   while (out->drawn < needed) {
-    long long size = out->drawn / 2;
+    long long size = out->drawn / 2, start = out->drawn;
     size = size < FMI_BATCH_MIN ? FMI_BATCH_MIN
                                 : (size > FMI_BATCH_MAX ? FMI_BATCH_MAX : size);
     if (size > needed - out->drawn)
       size = needed - out->drawn;
+    if (start == 0 && cfg->adaptive && score.sprt_A > 0 && size > FMI_PILOT)
+      start = run_first_rounds(workers, threads, m, size, &score, out,
+                               &tally);
     reset_workers(workers, threads, out, &score);
-    run_batch(workers, threads, out->drawn, out->drawn + size);
+    run_batch(workers, threads, start, out->drawn + size);
     out->drawn += size;
     merge_batch(workers, threads, out, &tally);
     if (out->best.sample != last_improved && out->best.score < HUGE_VAL) {

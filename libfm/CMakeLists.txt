@@ -5,7 +5,7 @@ set(FM_SOURCES contrario.c correction.c criteria.c estimate.c estimator.c
                iterative.c linalg.c linear.c lm.c local_opt.c mestimator.c minimal.c mixture.c
                nlopt_min.c normalize.c options.c options_table.c param.c planar.c
                polynomial.c projection.c rank2.c refine.c result.c rng.c
-               robust.c sampler.c score.c search.c sevenpoint.c status.c
+               robust.c sampler.c score.c search.c sevenpoint.c status.c subsets.c
                synth.c report.c
                uncertainty.c monte_carlo.c confidence.c fdiff.c gric.c
                cameras.c triangulate.c basis.c affine.c affine_ransac.c)

@@ -736,6 +736,13 @@ typedef struct fmi_hypothesis {
 enum { FMI_STOP_NONE, FMI_STOP_ALL_DRAWN, FMI_STOP_CONFIDENCE,
        FMI_STOP_MAX_ITERATIONS, FMI_STOP_ALL_DEGENERATE };
 
+/* Matches that share a point (subsets.c): group[k][i] is the group of
+ * match i's point in image k + 1 (matches of one point share it), NULL
+ * when no point of that image repeats; count[k] groups; members is
+ * scratch for as many counts. */
+typedef struct fmi_point_groups {
+  size_t *group[2], count[2], *members;
+} fmi_point_groups;
 typedef struct fmi_search_config {
   fmi_score_config score;
   const fmi_sampler *sampler;
@@ -744,6 +751,9 @@ typedef struct fmi_search_config {
   int adaptive;      /* stop at `confidence` from the best support */
   double confidence;
   int threads;
+  /* The matches' shared points, NULL when not known: the stopping rule
+   * then takes every subsample of inliers to be usable. */
+  fmi_point_groups *groups;
   /* Called after a batch of subsamples that changed the best hypothesis
    * (local optimisation); may replace it by a better one. */
   void (*improve)(void *context, fmi_hypothesis *best);
@@ -759,6 +769,7 @@ typedef struct fmi_search_config {
 
 typedef struct fmi_search_report {
   fmi_hypothesis best;      /* score HUGE_VAL when nothing was found */
+  fmi_hypothesis runner;    /* the runner-up since the last improve */
   long long drawn, degenerate;
   int stop;                 /* FMI_STOP_* */
 } fmi_search_report;
@@ -792,6 +803,17 @@ long long fmi_samples_needed(double inlier_ratio, double confidence,
 /* The same for subsamples of `size` matches. */
 long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
                                    long long cap, int size);
+/* The same from the probability `good` that one subsample is good. */
+long long fmi_samples_needed_for(double good, double confidence,
+                                 long long cap);
+fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m);
+void fmi_point_groups_free(fmi_point_groups *g);
+/* The probability that a uniform subsample of `size` of the n matches
+ * holds only inliers (inlier[i] != 0, `inliers` of them) and no point
+ * twice in either image; with inlier or g NULL, only the first. */
+double fmi_good_sample_probability(fmi_point_groups *g,
+                                   const unsigned char *inlier, size_t n,
+                                   size_t inliers, int size);
 /* Local optimisation (local_opt.c): the context the search's `improve`
  * callback fmi_local_optimisation gets. */
 typedef struct fmi_lo_context {

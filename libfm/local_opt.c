@@ -13,10 +13,11 @@
 #define FMI_LO_INNER 10
 #define FMI_LO_SAMPLE 14
 #define FMI_LO_IRLS 4
-/* The reweighted fits take every k-th match, about this many in all: the
- * local optimisation has only to reach the basin of the best F (Lebeda,
- * Matas and Chum 2012 bound its least squares likewise); the final fit
- * takes every inlier. */
+/* The local optimisation takes every k-th match, about this many in all,
+ * for its fits and its scores: it has only to reach the basin of the best
+ * F (Lebeda, Matas and Chum 2012 bound its least squares likewise), and
+ * its cost then does not grow with the matches; the final fit takes every
+ * inlier. */
 #define FMI_LO_ROWS 1000
 /* Stream numbers of the inner subsamples, apart from the outer ones. */
 #define FMI_LO_STREAM UINT64_C(0x4c4f000000000000)
@@ -119,7 +120,28 @@ static double full_score(const fmi_lo_context *c, const double F[9],
   return fmi_score(&full, c->m, F, bound, c->scratch, support, &tally);
 }
 
-/* Replaces *h by F when F scores better. */
+/* The same over every lo_stride-th match (every match when the stride is
+ * 1, with the same sum). */
+static double subset_score(const fmi_lo_context *c, const double F[9],
+                           double bound, size_t *support)
+{
+  const fmi_matches *m = c->m;
+  double tau = c->score->threshold, tau2 = tau * tau, sum = 0;
+  size_t i, stride = lo_stride(m->n), inliers = 0;
+  if (stride == 1)
+    return full_score(c, F, bound, support);
+  for (i = 0; i < m->n; i += stride) {
+    double r2 = fmi_match_residual(c->score->residual, m, F, i);
+    inliers += r2 < tau2;
+    sum += fmi_marginal_loss(r2, tau);
+    if (sum > bound)
+      return HUGE_VAL;
+  }
+  *support = inliers;
+  return sum;
+}
+
+/* Replaces *h by F when F scores better on the subset. */
 static int try_model(const fmi_lo_context *c, const double F[9],
                      fmi_hypothesis *h)
 {
@@ -127,7 +149,7 @@ static int try_model(const fmi_lo_context *c, const double F[9],
   double score;
   if (fmi_rank_below_two(F))
     return 0;
-  score = full_score(c, F, h->score, &support);
+  score = subset_score(c, F, h->score, &support);
   if (!(score < h->score))
     return 0;
   memcpy(h->F, F, 9 * sizeof *F);
@@ -142,12 +164,14 @@ void fmi_local_optimisation(void *context, fmi_hypothesis *best)
   const fmi_matches *m = c->m;
   fmi_hypothesis h = *best;
   double tau2 = c->score->threshold * c->score->threshold, F[9];
-  size_t pool = 0;
-  int inner, it, changed = 1;
+  size_t pool = 0, stride = lo_stride(m->n), support;
+  int inner, it, changed = 1, improved = 0;
+  if (stride > 1)
+    h.score = subset_score(c, h.F, HUGE_VAL, &h.support);
   for (inner = 0; inner < FMI_LO_INNER; inner++) {
     size_t i;
     if (changed) { /* the inliers of the current h */
-      for (i = 0, pool = 0; i < m->n; i++)
+      for (i = 0, pool = 0; i < m->n; i += stride)
         if (fmi_match_residual(c->score->residual, m, h.F, i) < tau2)
           c->pool[pool++] = i;
       changed = 0;
@@ -159,10 +183,23 @@ void fmi_local_optimisation(void *context, fmi_hypothesis *best)
                    F))
       continue;
     changed = try_model(c, F, &h);
+    improved |= changed;
   }
-  for (it = 0; it < FMI_LO_IRLS && reweighted_fit(c, h.F, F); it++)
+  for (it = 0; it < FMI_LO_IRLS && reweighted_fit(c, h.F, F); it++) {
     if (!try_model(c, F, &h))
       break;
-  *best = h;
+    improved = 1;
+  }
+  if (!improved)
+    return;
+  if (stride == 1) {
+    *best = h;
+    return;
+  }
+  /* Scored on the subset, kept only when better over every match. */
+  h.score = full_score(c, h.F, best->score, &support);
+  h.support = support;
+  if (h.score < best->score)
+    *best = h;
 }
 

@@ -469,11 +469,12 @@ static fm_status plane_parallax(fm_estimator *self, const fmi_matches *m,
 }
 
 /* The search of method ransac at threshold tau: the marginal score with
- * SPRT and local optimisation into rep. */
+ * SPRT and local optimisation into rep; groups: the matches' shared
+ * points. */
 static fm_status ransac_search(fm_estimator *self, fm_result *r,
                                const fmi_matches *m, double tau,
-                               long long budget, double *scratch,
-                               fmi_search_report *rep)
+                               long long budget, fmi_point_groups *groups,
+                               double *scratch, fmi_search_report *rep)
 {
   fmi_search_config cfg;
   fmi_lo_context lo;
@@ -491,6 +492,7 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   cfg.score.sprt_A = fmi_sprt_threshold(cfg.score.sprt_delta,
                                         cfg.score.sprt_epsilon);
   cfg.max_samples = budget;
+  cfg.groups = groups;
   cfg.adaptive = 1;
   cfg.confidence = self->options[FMI_EST_CONFIDENCE].real;
   cfg.improve = fmi_local_optimisation;
@@ -648,7 +650,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
 static fm_status search_and_fit(fm_estimator *self, fm_result *r,
                                 const fmi_matches *m, double tau,
                                 double margin, long long budget,
-                                double *scratch,
+                                fmi_point_groups *groups, double *scratch,
                                 ransac_fit *best, unsigned char *best_mask,
                                 double *sigma)
 {
@@ -657,7 +659,7 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   double other_sigma = 0;
   fm_status winner, other;
   *sigma = 0;
-  winner = ransac_search(self, r, m, tau, budget, scratch, &rep);
+  winner = ransac_search(self, r, m, tau, budget, groups, scratch, &rep);
   if (winner != FM_OK)
     return winner;
   winner = keep_better_fit(self, r, m, &rep.best, tau, margin, rep.stop,
@@ -764,9 +766,16 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   long long drawn = 0, degenerate = 0;
   unsigned char *best_mask = malloc(m->n);
   ransac_fit best;
+  fmi_point_groups groups;
   double narrow;
-  fm_status status = best_mask ? FM_OK : FM_ENOMEM, first = FM_OK;
+  fm_status status = best_mask ? fmi_point_groups_init(&groups, m) : FM_ENOMEM;
+  fm_status first = FM_OK;
   int k;
+  if (status != FM_OK) {
+    free(best_mask);
+    fmi_message_set(self->message, "out of memory");
+    return status;
+  }
   best.loglik = -HUGE_VAL;
   for (k = 0; k < FMI_SEARCHES && status != FM_ENOMEM && budget > 0 &&
               tau > 0; k++) {
@@ -774,8 +783,8 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     /* The band of a later search is one more parameter the data chose:
      * its fit must beat the earlier ones by the BIC charge for it. */
     double margin = k > 0 ? 0.5 * log((double)m->n) : 0;
-    status = search_and_fit(self, r, m, tau, margin, budget, scratch, &best,
-                            best_mask, &sigma);
+    status = search_and_fit(self, r, m, tau, margin, budget, &groups,
+                            scratch, &best, best_mask, &sigma);
     drawn += r->samples;
     degenerate += r->degenerate_samples;
     budget -= r->samples;
@@ -793,6 +802,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "out of memory");
   r->samples = drawn;
   r->degenerate_samples = degenerate;
+  fmi_point_groups_free(&groups);
   free(best_mask);
   return status;
 }

@@ -39,7 +39,13 @@ long long fmi_samples_needed(double inlier_ratio, double confidence,
 long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
                                    long long cap, int size)
 {
-  double good = pow(inlier_ratio, size), m;
+  return fmi_samples_needed_for(pow(inlier_ratio, size), confidence, cap);
+}
+
+long long fmi_samples_needed_for(double good, double confidence,
+                                 long long cap)
+{
+  double m;
   if (good >= 1)
     return 1;
   if (!(good > 0))
@@ -79,7 +85,7 @@ typedef struct worker {
   /* In the pilot: the support of hypothesis s of subsample k at
    * [k * FM_MAX_SOLUTIONS + s]; NULL otherwise. */
   size_t *supports;
-  fmi_hypothesis best;
+  fmi_hypothesis best, runner; /* the two best of its share */
   long long degenerate;
   fmi_score_tally tally;  /* over the hypotheses the SPRT rejected */
 } worker;
@@ -176,6 +182,18 @@ static int better(double score, long long sample, int solution,
          (sample == than->sample && solution < than->solution);
 }
 
+/* h into the two best hypotheses *first and *second (score HUGE_VAL:
+ * none yet). */
+static void keep_two_best(const fmi_hypothesis *h, fmi_hypothesis *first,
+                          fmi_hypothesis *second)
+{
+  if (better(h->score, h->sample, h->solution, first)) {
+    *second = *first;
+    *first = *h;
+  } else if (better(h->score, h->sample, h->solution, second))
+    *second = *h;
+}
+
 static void *run_worker(void *arg)
 {
   worker *w = arg;
@@ -212,12 +230,14 @@ static void *run_worker(void *arg)
         w->tally.consistent += tally.consistent;
         w->tally.rejected++;
       }
-      if (score < HUGE_VAL && better(score, k, s, &w->best)) {
-        memcpy(w->best.F, F, sizeof w->best.F);
-        w->best.score = score;
-        w->best.support = support;
-        w->best.sample = k;
-        w->best.solution = s;
+      if (score < HUGE_VAL) {
+        fmi_hypothesis h;
+        memcpy(h.F, F, sizeof h.F);
+        h.score = score;
+        h.support = support;
+        h.sample = k;
+        h.solution = s;
+        keep_two_best(&h, &w->best, &w->runner);
       }
     }
   }
@@ -309,10 +329,10 @@ static void merge_batch(worker *workers, int threads, fmi_search_report *out,
 {
   int t;
   for (t = 0; t < threads; t++) {
-    const fmi_hypothesis *h = &workers[t].best;
-    if (h->score < HUGE_VAL &&
-        better(h->score, h->sample, h->solution, &out->best))
-      out->best = *h;
+    if (workers[t].best.score < HUGE_VAL)
+      keep_two_best(&workers[t].best, &out->best, &out->runner);
+    if (workers[t].runner.score < HUGE_VAL)
+      keep_two_best(&workers[t].runner, &out->best, &out->runner);
     out->degenerate += workers[t].degenerate;
     tally->verified += workers[t].tally.verified;
     tally->consistent += workers[t].tally.consistent;
@@ -330,6 +350,7 @@ static void reset_workers(worker *workers, int threads,
     workers[t].bound = out->best.score;
     workers[t].best.score = HUGE_VAL;
     workers[t].best.sample = -1;
+    workers[t].runner = workers[t].best;
     workers[t].degenerate = 0;
     memset(&workers[t].tally, 0, sizeof workers[t].tally);
   }
@@ -400,6 +421,45 @@ static long long run_first_rounds(worker *workers, int threads,
   return (long long)i;
 }
 
+/* The local optimisation of the new best hypothesis and of the runner-up
+ * (when the batches since the last one found two): a minimal sample's F
+ * carries the noise of its 7 matches, and with few matches the best raw
+ * score may lead to a wrong basin while the runner-up's leads to the
+ * scene's. The better of the two optimised becomes the best. */
+static void improve_two(const fmi_search_config *cfg, fmi_search_report *out)
+{
+  cfg->improve(cfg->context, &out->best);
+  if (out->runner.score < HUGE_VAL) {
+    fmi_hypothesis h = out->runner;
+    cfg->improve(cfg->context, &h);
+    if (better(h.score, h.sample, h.solution, &out->best))
+      out->best = h;
+  }
+}
+
+/* Subsamples needed for `confidence` that one was good, from the best
+ * hypothesis's inliers (within the band, as the score counts them): drawn
+ * without replacement, and, when matches share points (cfg->groups, the
+ * 7-point kernel's samples; mask: n bytes), holding no point twice. */
+static long long samples_needed(const fmi_matches *m,
+                                const fmi_search_config *cfg,
+                                const fmi_hypothesis *best,
+                                unsigned char *mask)
+{
+  int size = cfg->solve ? cfg->sample_size : FMI_SAMPLE_SIZE;
+  size_t i, inliers = best->support;
+  if (mask) {
+    double tau2 = cfg->score.threshold * cfg->score.threshold;
+    for (i = 0, inliers = 0; i < m->n; i++) {
+      mask[i] = fmi_match_residual(cfg->score.residual, m, best->F, i) < tau2;
+      inliers += mask[i];
+    }
+  }
+  return fmi_samples_needed_for(
+      fmi_good_sample_probability(cfg->groups, mask, m->n, inliers, size),
+      cfg->confidence, cfg->max_samples);
+}
+
 /* The order in which the scorer verifies the matches: a permutation drawn
  * from the seed, so that the SPRT sees a fair sample of them first however
  * the input is sorted (outliers first, say). */
@@ -432,16 +492,20 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
   fmi_score_tally tally = {0, 0, 0};
   worker *workers = new_workers(m, cfg, threads);
   size_t *order = verification_order(m->n, cfg->seed);
-  if (!workers || !order) {
+  int grouped = cfg->groups && !cfg->solve;
+  unsigned char *mask = grouped ? malloc(m->n) : NULL;
+  if (!workers || !order || (grouped && !mask)) {
     if (workers)
       free_workers(workers, threads);
     free(order);
+    free(mask);
     return FM_ENOMEM;
   }
   score.order = order;
   memset(out, 0, sizeof *out);
   out->best.score = HUGE_VAL;
   out->best.sample = -1;
+  out->runner = out->best;
   out->stop = FMI_STOP_ALL_DRAWN;
   while (out->drawn < needed) {
     long long size = out->drawn / 2, start = out->drawn;
@@ -457,10 +521,14 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
     out->drawn += size;
     merge_batch(workers, threads, out, &tally);
     if (out->best.sample != last_improved && out->best.score < HUGE_VAL) {
-      last_improved = out->best.sample;
-      if (cfg->improve)
+      if (cfg->improve && (!getenv("RUN1") || out->drawn <= FMI_BATCH_MIN))
+        improve_two(cfg, out);
+      else if (cfg->improve)
         cfg->improve(cfg->context, &out->best);
+      last_improved = out->best.sample;
     }
+    out->runner.score = HUGE_VAL;
+    out->runner.sample = -1;
     if (out->degenerate == out->drawn &&
         out->drawn >= fmi_samples_degenerate_limit(cfg->confidence)) {
       out->stop = FMI_STOP_ALL_DEGENERATE;
@@ -475,9 +543,7 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
       if (!(out->best.score < HUGE_VAL))
         score.sprt_A = 0;
       if (out->best.score < HUGE_VAL) {
-        long long k = fmi_samples_needed_sized(
-            (double)out->best.support / (double)m->n, cfg->confidence,
-            cfg->max_samples, cfg->solve ? cfg->sample_size : FMI_SAMPLE_SIZE);
+        long long k = samples_needed(m, cfg, &out->best, mask);
         if (k < needed)
           needed = k;
       }
@@ -488,5 +554,6 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
                                           : FMI_STOP_MAX_ITERATIONS;
   free_workers(workers, threads);
   free(order);
+  free(mask);
   return FM_OK;
 }

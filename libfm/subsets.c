@@ -1,0 +1,168 @@
+/* How likely a uniform subsample is one that can give the scene's F: all
+ * inliers, and no point twice. Feature matchers propose several candidate
+ * matches for one point (tentative correspondences: about half of the
+ * matches of every kusvod2 pair share a point with another), at most one
+ * of which is right, and a subsample holding two matches of one point is
+ * degenerate (search.c). The stopping rule of eq. (30), which counts every
+ * subsample drawn, must then count only those that can succeed. */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+static const double *point_of(const fmi_matches *m, int image, size_t i)
+{
+  return image == 1 ? &m->x1[2 * i] : &m->x2[2 * i];
+}
+
+/* A hash of a point's coordinates (-0 taken as 0, since they compare
+ * equal): their bits through SplitMix64's finaliser. */
+static uint64_t point_hash(const double p[2])
+{
+  uint64_t h = 0, bits;
+  int k;
+  for (k = 0; k < 2; k++) {
+    double v = p[k] == 0 ? 0.0 : p[k];
+    memcpy(&bits, &v, sizeof bits);
+    h ^= bits + UINT64_C(0x9e3779b97f4a7c15) + (h << 6) + (h >> 2);
+    h ^= h >> 30;
+    h *= UINT64_C(0xbf58476d1ce4e5b9);
+    h ^= h >> 27;
+    h *= UINT64_C(0x94d049bb133111eb);
+    h ^= h >> 31;
+  }
+  return h;
+}
+
+/* The groups of image `image`: group ids into *group (NULL when no point
+ * repeats), their number into *count. One pass over an open-addressing
+ * table of at least 2 n slots (match index + 1; 0 empty); n below 2^32 - 1
+ * (beyond, the points count as distinct). */
+static fm_status group_points(const fmi_matches *m, int image,
+                              size_t **group, size_t *count)
+{
+  size_t slots = 1, i, k = 0, *id = NULL;
+  uint32_t *table;
+  *group = NULL;
+  *count = m->n;
+  if (m->n >= UINT32_MAX)
+    return FM_OK;
+  while (slots < 2 * m->n)
+    slots *= 2;
+  table = calloc(slots, sizeof *table);
+  if (!table)
+    return FM_ENOMEM;
+  for (i = 0; i < m->n; i++) {
+    const double *p = point_of(m, image, i);
+    size_t at = (size_t)(point_hash(p) & (slots - 1));
+    for (; table[at] != 0; at = (at + 1) & (slots - 1)) {
+      const double *q = point_of(m, image, table[at] - 1);
+      if (p[0] == q[0] && p[1] == q[1])
+        break;
+    }
+    if (table[at] == 0) { /* a new point */
+      table[at] = (uint32_t)(i + 1);
+      if (id)
+        id[i] = k++;
+      continue;
+    }
+    if (!id) { /* the first repeat: ids for the matches so far */
+      size_t j;
+      id = malloc(m->n * sizeof *id);
+      if (!id) {
+        free(table);
+        return FM_ENOMEM;
+      }
+      for (j = 0; j < i; j++)
+        id[j] = j;
+      k = i;
+    }
+    id[i] = id[table[at] - 1];
+  }
+  free(table);
+  *group = id;
+  *count = id ? k : m->n;
+  return FM_OK;
+}
+
+fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m)
+{
+  fm_status status;
+  memset(g, 0, sizeof *g);
+  status = group_points(m, 1, &g->group[0], &g->count[0]);
+  if (status == FM_OK)
+    status = group_points(m, 2, &g->group[1], &g->count[1]);
+  if (status == FM_OK && (g->group[0] || g->group[1])) {
+    size_t most = g->count[0] > g->count[1] ? g->count[0] : g->count[1];
+    g->members = malloc(most * sizeof *g->members);
+    if (!g->members)
+      status = FM_ENOMEM;
+  }
+  if (status != FM_OK)
+    fmi_point_groups_free(g);
+  return status;
+}
+
+void fmi_point_groups_free(fmi_point_groups *g)
+{
+  free(g->group[0]);
+  free(g->group[1]);
+  free(g->members);
+  memset(g, 0, sizeof *g);
+}
+
+/* C(count, size) for count >= size, as a double. */
+static double choose(size_t count, int size)
+{
+  double c = 1;
+  int j;
+  for (j = 0; j < size; j++)
+    c *= (double)(count - (size_t)j) / (double)(j + 1);
+  return c;
+}
+
+/* The share of the size-subsets of the inliers (inlier[i] != 0) that hold
+ * at most one match of each group of image `image`: the elementary
+ * symmetric polynomial e_size of the groups' inlier counts (a subsample
+ * picks size groups and one inlier of each) over C(inliers, size). */
+static double distinct_share(fmi_point_groups *g, int image,
+                             const unsigned char *inlier, size_t n,
+                             size_t inliers, int size)
+{
+  const size_t *group = g->group[image - 1];
+  double e[FMI_SAMPLE_SIZE + 1];
+  size_t i, k;
+  int j;
+  if (!group)
+    return 1;
+  memset(g->members, 0, g->count[image - 1] * sizeof *g->members);
+  for (i = 0; i < n; i++)
+    if (inlier[i])
+      g->members[group[i]]++;
+  e[0] = 1;
+  for (j = 1; j <= size; j++)
+    e[j] = 0;
+  for (k = 0; k < g->count[image - 1]; k++)
+    if (g->members[k] > 0)
+      for (j = size; j >= 1; j--)
+        e[j] += (double)g->members[k] * e[j - 1];
+  return e[size] / choose(inliers, size);
+}
+
+double fmi_good_sample_probability(fmi_point_groups *g,
+                                   const unsigned char *inlier, size_t n,
+                                   size_t inliers, int size)
+{
+  double p;
+  if (inliers < (size_t)size || n < (size_t)size || size > FMI_SAMPLE_SIZE)
+    return 0;
+  /* Drawn without replacement: C(inliers, size) / C(n, size). */
+  p = choose(inliers, size) / choose(n, size);
+  /* The two images' shares multiply as if independent: exact when the
+   * points of one image are all distinct, as for one-to-many matches. */
+  if (inlier && g)
+    p *= distinct_share(g, 1, inlier, n, inliers, size) *
+         distinct_share(g, 2, inlier, n, inliers, size);
+  return p;
+}

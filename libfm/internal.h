@@ -757,6 +757,9 @@ typedef struct fmi_search_config {
   /* Called after a batch of subsamples that changed the best hypothesis
    * (local optimisation); may replace it by a better one. */
   void (*improve)(void *context, fmi_hypothesis *best);
+  /* With improve, called on the runner-up of those batches (NULL: none);
+   * the better of the two becomes the best. */
+  void (*improve_runner)(void *context, fmi_hypothesis *runner);
   void *context;
   /* The minimal solver: NULL for the 7-point kernel (with the oriented
    * epipolar test), else one that turns the sample_size matches idx of m
@@ -828,6 +831,8 @@ typedef struct fmi_lo_context {
   size_t *pool; /* n: the inliers of the hypothesis */
 } fmi_lo_context;
 void fmi_local_optimisation(void *context, fmi_hypothesis *best);
+/* Its reweighting alone, from *best: cheaper, for a runner-up. */
+void fmi_reweighted_optimisation(void *context, fmi_hypothesis *best);
 /* The most rows a reweighted fit of local_opt.c takes of n matches. */
 size_t fmi_lo_row_count(size_t n);
 

@@ -158,9 +158,10 @@ static int try_model(const fmi_lo_context *c, const double F[9],
   return 1;
 }
 
-void fmi_local_optimisation(void *context, fmi_hypothesis *best)
+/* The local optimisation with `inner` inner subsamples (0: only the
+ * reweighting). */
+static void optimise(fmi_lo_context *c, fmi_hypothesis *best, int inner_count)
 {
-  fmi_lo_context *c = context;
   const fmi_matches *m = c->m;
   fmi_hypothesis h = *best;
   double tau2 = c->score->threshold * c->score->threshold, F[9];
@@ -168,7 +169,7 @@ void fmi_local_optimisation(void *context, fmi_hypothesis *best)
   int inner, it, changed = 1, improved = 0;
   if (stride > 1)
     h.score = subset_score(c, h.F, HUGE_VAL, &h.support);
-  for (inner = 0; inner < FMI_LO_INNER; inner++) {
+  for (inner = 0; inner < inner_count; inner++) {
     size_t i;
     if (changed) { /* the inliers of the current h */
       for (i = 0, pool = 0; i < m->n; i += stride)
@@ -203,3 +204,12 @@ void fmi_local_optimisation(void *context, fmi_hypothesis *best)
     *best = h;
 }
 
+void fmi_local_optimisation(void *context, fmi_hypothesis *best)
+{
+  optimise(context, best, FMI_LO_INNER);
+}
+
+void fmi_reweighted_optimisation(void *context, fmi_hypothesis *best)
+{
+  optimise(context, best, 0);
+}

@@ -496,6 +496,7 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   cfg.adaptive = 1;
   cfg.confidence = self->options[FMI_EST_CONFIDENCE].real;
   cfg.improve = fmi_local_optimisation;
+  cfg.improve_runner = fmi_reweighted_optimisation;
   cfg.context = &lo;
   status = search(self, r, m, &cfg, sorted ? FMI_SAMPLER_PROSAC
                                            : FMI_SAMPLER_UNIFORM, rep);
@@ -581,14 +582,20 @@ typedef struct ransac_fit {
 
 /* FM_OK when the fit's inliers are more than matches without a common
  * geometry would gather (random matches, say, which some F always fits
- * within their noise): fewer than one such F expected a contrario;
- * FM_EDEGENERATE with a message otherwise. */
+ * within their noise): fewer than FMI_FALSE_ALARMS_F such F expected a
+ * contrario; FM_EDEGENERATE with a message otherwise. The count covers the
+ * F of minimal subsamples, but the fit is optimised over its inliers and
+ * so fits chance matches more tightly than those; and a search that draws
+ * many subsamples finds the rare chance F that an expectation of one
+ * allows (random sets of 30 matches reached 0.6). Hence a margin below
+ * Moisan and Stival's usual one. */
+#define FMI_FALSE_ALARMS_F 0.01
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
                                const double F[9], const unsigned char *mask,
                                size_t count, double *scratch)
 {
   double lfa = fmi_log_false_alarms_F(m, F, mask, count, scratch);
-  if (lfa < 0)
+  if (lfa < log(FMI_FALSE_ALARMS_F))
     return FM_OK;
   fmi_message_set(self->message, "the %zu inliers of the best F are no more "
                   "than chance gathers (%.3g such F expected from matches "

@@ -20,6 +20,9 @@
 /* The first batch runs in rounds of this many subsamples, the SPRT
  * re-designed after each; the first round, the pilot, is scored in full. */
 #define FMI_PILOT 8
+/* A round over fewer matches than this is shorter than starting threads:
+ * it runs in the calling thread (the result is the same). */
+#define FMI_ROUND_THREADS_MIN 65536
 
 /* Verifying a match costs about 1 unit; solving a subsample about this
  * many (the t_M of the SPRT, measured on the kernel); m_S: hypotheses per
@@ -400,22 +403,22 @@ static long long run_first_rounds(worker *workers, int threads,
 {
   size_t supports[FMI_PILOT * FM_MAX_SOLUTIONS], i;
   fmi_score_config full = *score;
-  int t;
+  int t, used = m->n >= FMI_ROUND_THREADS_MIN ? threads : 1;
   for (i = 0; i < FMI_PILOT * FM_MAX_SOLUTIONS; i++)
     supports[i] = SIZE_MAX;
   full.sprt_A = 0;
-  reset_workers(workers, threads, out, &full);
-  for (t = 0; t < threads; t++)
+  reset_workers(workers, used, out, &full);
+  for (t = 0; t < used; t++)
     workers[t].supports = supports;
-  run_batch(workers, threads, 0, FMI_PILOT);
-  for (t = 0; t < threads; t++)
+  run_batch(workers, used, 0, FMI_PILOT);
+  for (t = 0; t < used; t++)
     workers[t].supports = NULL;
-  merge_batch(workers, threads, out, tally);
+  merge_batch(workers, used, out, tally);
   design_sprt(score, supports, &out->best, m->n);
   for (i = FMI_PILOT; (long long)i + FMI_PILOT < size; i += FMI_PILOT) {
-    reset_workers(workers, threads, out, score);
-    run_batch(workers, threads, (long long)i, (long long)i + FMI_PILOT);
-    merge_batch(workers, threads, out, tally);
+    reset_workers(workers, used, out, score);
+    run_batch(workers, used, (long long)i, (long long)i + FMI_PILOT);
+    merge_batch(workers, used, out, tally);
     update_sprt(score, tally, &out->best, m->n);
   }
   return (long long)i;
@@ -425,13 +428,14 @@ static long long run_first_rounds(worker *workers, int threads,
  * (when the batches since the last one found two): a minimal sample's F
  * carries the noise of its 7 matches, and with few matches the best raw
  * score may lead to a wrong basin while the runner-up's leads to the
- * scene's. The better of the two optimised becomes the best. */
+ * scene's (plant of kusvod2: 30 matches, a third of the seeds lost so).
+ * The better of the two optimised becomes the best. */
 static void improve_two(const fmi_search_config *cfg, fmi_search_report *out)
 {
   cfg->improve(cfg->context, &out->best);
-  if (out->runner.score < HUGE_VAL) {
+  if (cfg->improve_runner && out->runner.score < HUGE_VAL) {
     fmi_hypothesis h = out->runner;
-    cfg->improve(cfg->context, &h);
+    cfg->improve_runner(cfg->context, &h);
     if (better(h.score, h.sample, h.solution, &out->best))
       out->best = h;
   }

@@ -128,6 +128,49 @@ static double homography_score(const fmi_matches *m, const double H[9],
   return sum;
 }
 
+/* A step coprime to count near count over the golden ratio: position
+ * k step mod count visits each of count positions once, in an order
+ * unrelated to how the input is sorted, so that a prefix of the visit is
+ * a fair sample of the matches. */
+static size_t scramble_step(size_t count)
+{
+  size_t step = (size_t)(0.6180339887498949 * (double)count) | 1, a, b, t;
+  for (;; step++) {
+    for (a = count, b = step; b != 0; t = a % b, a = b, b = t)
+      ;
+    if (a == 1)
+      return step;
+  }
+}
+
+/* The early rejection of a homography that cannot hold a share `share`
+ * of the visited matches: on a fair prefix of j of them the count within
+ * threshold is binomial, and one FMI_PLANE_SLACK standard errors below
+ * j share at j = 32, 64, ... (up to 256) rejects it; a plane holding the
+ * share fails so with probability below 1e-4 at each check. Most 4-point
+ * samples of a scene without a dominant plane are rejected within the
+ * first 32 matches instead of scoring hundreds. */
+#define FMI_PLANE_SLACK 4.0
+static int may_hold(const fmi_matches *m, const double H[9], size_t visited,
+                    size_t stride, double threshold, double share)
+{
+  size_t step = scramble_step(visited), j, inside = 0, position = 0;
+  size_t last = visited < 256 ? visited : 256;
+  if (!(share > 0 && share < 1))
+    return 1;
+  for (j = 1; j <= last; j++) {
+    inside += transfer_error2(m, H, position * stride) <
+              threshold * threshold;
+    position = (position + step) % visited;
+    if ((j & (j - 1)) == 0 && j >= 32 &&
+        (double)inside < share * (double)j -
+                             FMI_PLANE_SLACK *
+                                 sqrt((double)j * share * (1 - share)))
+      return 0;
+  }
+  return 1;
+}
+
 /* Every how many matches of count the plane samples are scored. */
 static size_t subset_stride(size_t count)
 {
@@ -173,7 +216,8 @@ int fmi_dominant_homography(const fmi_matches *m, double threshold,
     fmi_rng rng;
     fmi_rng_init(&rng, seed, FMI_PLANE_STREAM + k);
     draw_indices(&rng, m->n, NULL, idx, 4);
-    if (!fmi_fit_homography(m, idx, 4, G))
+    if (!fmi_fit_homography(m, idx, 4, G) ||
+        !may_hold(m, G, visited, stride, threshold, need / (double)visited))
       continue;
     score = homography_score(m, G, NULL, m->n, stride, threshold, best,
                              most_outside, &outside);

@@ -371,6 +371,59 @@ static void test_dominant_plane(void)
   }
 }
 
+/* Moves the matches off the plane (index 5k) of noisy and clean to the
+ * front, as an input sorted by image position may hold them. */
+static void plane_last(void)
+{
+  static scene n2, c2;
+  size_t i, k = 0;
+  int pass;
+  n2 = noisy;
+  c2 = clean;
+  for (pass = 0; pass < 2; pass++)
+    for (i = 0; i < noisy.n; i++)
+      if ((i % 5 == 0) == (pass == 0)) {
+        memcpy(&n2.x1[2 * k], &noisy.x1[2 * i], 2 * sizeof(double));
+        memcpy(&n2.x2[2 * k], &noisy.x2[2 * i], 2 * sizeof(double));
+        memcpy(&c2.x1[2 * k], &clean.x1[2 * i], 2 * sizeof(double));
+        memcpy(&c2.x2[2 * k], &clean.x2[2 * i], 2 * sizeof(double));
+        k++;
+      }
+  noisy = n2;
+  clean = c2;
+}
+
+/* The dominant plane's search rejects a homography early on a prefix of
+ * the matches, which must be a fair sample of them however the input is
+ * sorted: with the 60 matches off the plane first, the plane (180 of 300
+ * matches within 4 px of their transfer) must still be found. */
+static void test_plane_found_last(void)
+{
+  static size_t pool[300];
+  long long seed;
+  for (seed = 1; seed <= 3; seed++) {
+    fmi_matches m;
+    fmi_point_stats st1, st2;
+    double H[9];
+    size_t held = 0;
+    plane_scene(seed, 0.5, 0.5);
+    plane_last();
+    memset(&m, 0, sizeof m);
+    m.n = noisy.n;
+    m.x1 = noisy.x1;
+    m.x2 = noisy.x2;
+    fmi_point_stats_compute(m.n, m.x1, &st1);
+    fmi_point_stats_compute(m.n, m.x2, &st2);
+    fmi_normalization(FMI_NORM_ISOTROPIC, &st1, m.T1);
+    fmi_normalization(FMI_NORM_ISOTROPIC, &st2, m.T2);
+    m.s1 = m.T1[0];
+    m.s2 = m.T2[0];
+    CHECK(fmi_dominant_homography(&m, 4.0, 72, (uint64_t)seed, m.n / 2, pool,
+                                  H, &held));
+    CHECK(held >= m.n / 2 && held <= 200);
+  }
+}
+
 /* The plane's matches fit far better than those off it (0.15 px against
  * 0.7 px, as with a textured plane before a background): at a threshold
  * of 0.5 px many off-plane matches fall out of the score, yet F must come
@@ -601,6 +654,7 @@ int main(void)
   test_breakdown_warning();
   test_dominant_plane();
   test_threshold_below_parallax_noise();
+  test_plane_found_last();
   test_undetermined();
   test_no_geometry();
   test_threshold_insensitive();

@@ -5,7 +5,8 @@ set(FM_C_TESTS test_linear test_degenerate test_geometry test_options
     test_qr test_param test_criteria test_nonlinear test_nlopt_agreement
     test_null test_range test_robust test_option_readers
     test_report test_uncertainty test_fdiff test_distances test_gric
-    test_reconstruct test_affine test_bad_input test_threads_robust)
+    test_reconstruct test_affine test_bad_input test_threads_robust
+    test_subsets)
 add_library(fm_test_support STATIC scenes.c)
 target_link_libraries(fm_test_support PUBLIC fmatrix_static PRIVATE fm_warnings)
 target_include_directories(fm_test_support PRIVATE ${PROJECT_SOURCE_DIR}/libfm)

@@ -1,7 +1,7 @@
 /* Real image pairs (kusvod2): the normalised 8-point fitted to each pair's
  * hand-verified correspondences explains them to about a pixel, and the
- * default method finds the F of box, a pair dominated by a plane, from its
- * tentative matches at every threshold. Skips (exit code 77) when the data
+ * default method finds the F of box, a pair dominated by a plane, and of
+ * plant, 30 matches, from their tentative matches at every threshold. Skips (exit code 77) when the data
  * folder is absent. Usage: test_realdata DIR */
 #include <stdlib.h>
 #include <string.h>
@@ -43,31 +43,33 @@ static int read_points(const char *path, double *x1, double *x2)
   return read_points_max(path, x1, x2, MAX_POINTS);
 }
 
-/* box: most matches lie on the box's faces, the rest on the background
- * with noise several times theirs. At thresholds below that noise a
- * plain search keeps the faces and a few background matches, an F about
- * 65 px off the verified points; the default method must not. */
-static void box_at_every_threshold(const char *dir)
+/* The runs of the default method on the tentative matches of pair, at
+ * thresholds 0.5, 1, 2 and 3 px and seeds 0 .. seeds - 1, whose F misses
+ * the verified points by more than limit px (mean symmetric distance);
+ * -1 when the files cannot be read. */
+static int runs_above(const char *dir, const char *pair, int seeds,
+                      double limit)
 {
   static const double thresholds[] = {0.5, 1, 2, 3};
   char path[1024];
   double *x1 = malloc(4 * MAX_MATCHES * sizeof *x1), *x2 = x1 + MAX_MATCHES;
   double *g1 = x1 + 2 * MAX_MATCHES, *g2 = g1 + 2 * MAX_POINTS, F[9];
   double *d = malloc(MAX_POINTS * sizeof *d);
-  int n, ng, k, seed, i;
+  int n, ng, k, seed, i, above = 0;
   CHECK(x1 != NULL && d != NULL && 4 * MAX_POINTS <= 2 * MAX_MATCHES);
   if (!x1 || !d) {
     free(x1);
     free(d);
-    return;
+    return -1;
   }
-  snprintf(path, sizeof path, "%s/box.matches", dir);
+  snprintf(path, sizeof path, "%s/%s.matches", dir, pair);
   n = read_points_max(path, x1, x2, MAX_MATCHES / 2);
-  snprintf(path, sizeof path, "%s/box.gt", dir);
+  snprintf(path, sizeof path, "%s/%s.gt", dir, pair);
   ng = read_points(path, g1, g2);
-  CHECK(n > 200 && ng >= 9);
-  for (k = 0; k < 4 && n > 200 && ng >= 9; k++)
-    for (seed = 0; seed < 3; seed++) {
+  if (n < 8 || ng < 9)
+    above = -1;
+  for (k = 0; k < 4 && above >= 0; k++)
+    for (seed = 0; seed < seeds; seed++) {
       fm_estimator *e = fm_estimator_new();
       fm_result *r = NULL;
       double mean = 0;
@@ -79,14 +81,36 @@ static void box_at_every_threshold(const char *dir)
                                 d), FM_OK);
       for (i = 0; i < ng; i++)
         mean += d[i] / ng;
-      printf("box, threshold %g px, seed %d: mean symmetric distance of the "
-             "verified points %.2f px\n", thresholds[k], seed, mean);
-      CHECK(mean < 5.0);
+      printf("%s, threshold %g px, seed %d: mean symmetric distance of the "
+             "verified points %.2f px\n", pair, thresholds[k], seed, mean);
+      above += !(mean <= limit);
       fm_result_free(r);
       fm_estimator_free(e);
     }
   free(x1);
   free(d);
+  return above;
+}
+
+/* box: most matches lie on the box's faces, the rest on the background
+ * with noise several times theirs. At thresholds below that noise a
+ * plain search keeps the faces and a few background matches, an F about
+ * 65 px off the verified points; the default method must not. */
+static void box_at_every_threshold(const char *dir)
+{
+  CHECK(runs_above(dir, "box", 3, 5.0) == 0);
+}
+
+/* plant: 30 matches, half of them sharing a point with another (tentative
+ * matches), and 7-point samples of its inliers far from their F: the
+ * search must count only the samples that can succeed and give the
+ * runner-up of a batch its chance. Of 40 runs, at most 6 may miss (the
+ * stopping rule that took every sample as usable lost 18). */
+static void plant_at_every_threshold(const char *dir)
+{
+  int above = runs_above(dir, "plant", 10, 5.0);
+  printf("plant: %d of 40 runs above 5 px\n", above);
+  CHECK(above >= 0 && above <= 6);
 }
 
 /* booksh: at a threshold well above the matches' noise, the score of the
@@ -167,6 +191,7 @@ int main(int argc, char **argv)
   fclose(index);
   CHECK(pairs == 16);
   box_at_every_threshold(argv[1]);
+  plant_at_every_threshold(argv[1]);
   booksh_wide_threshold(argv[1]);
   if (pairs) {
     printf("average over %d pairs: %.3f px\n", pairs, total / pairs);

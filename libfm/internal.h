@@ -737,11 +737,12 @@ enum { FMI_STOP_NONE, FMI_STOP_ALL_DRAWN, FMI_STOP_CONFIDENCE,
        FMI_STOP_MAX_ITERATIONS, FMI_STOP_ALL_DEGENERATE };
 
 /* Matches that share a point (subsets.c): group[k][i] is the group of
- * match i's point in image k + 1 (matches of one point share it), NULL
- * when no point of that image repeats; count[k] groups; members is
- * scratch for as many counts. */
+ * match i's point in image k + 1 (matches of one point share it), and
+ * group[2][i] that of the whole match (repeated in both images); NULL
+ * when none repeats; count[k] groups; members is scratch for as many
+ * counts as the most groups. */
 typedef struct fmi_point_groups {
-  size_t *group[2], count[2], *members;
+  size_t *group[3], count[3], *members;
 } fmi_point_groups;
 typedef struct fmi_search_config {
   fmi_score_config score;
@@ -757,8 +758,9 @@ typedef struct fmi_search_config {
   /* Called after a batch of subsamples that changed the best hypothesis
    * (local optimisation); may replace it by a better one. */
   void (*improve)(void *context, fmi_hypothesis *best);
-  /* With improve, called on the runner-up of those batches (NULL: none);
-   * the better of the two becomes the best. */
+  /* With improve, called on the runner-up (the second best of the
+   * hypotheses drawn since the last improve, never one improved before;
+   * NULL: none); the better of the two becomes the best. */
   void (*improve_runner)(void *context, fmi_hypothesis *runner);
   void *context;
   /* The minimal solver: NULL for the 7-point kernel (with the oriented

@@ -16,8 +16,9 @@
 /* The local optimisation takes every k-th match, about this many in all,
  * for its fits and its scores: it has only to reach the basin of the best
  * F (Lebeda, Matas and Chum 2012 bound its least squares likewise), and
- * its cost then does not grow with the matches; the final fit takes every
- * inlier. */
+ * its inner fits and scores then cost the same for any number of matches
+ * (only the final rescoring of its result visits every match); the final
+ * fit takes every inlier. */
 #define FMI_LO_ROWS 1000
 /* Stream numbers of the inner subsamples, apart from the outer ones. */
 #define FMI_LO_STREAM UINT64_C(0x4c4f000000000000)

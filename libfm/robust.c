@@ -587,8 +587,10 @@ typedef struct ransac_fit {
  * F of minimal subsamples, but the fit is optimised over its inliers and
  * so fits chance matches more tightly than those; and a search that draws
  * many subsamples finds the rare chance F that an expectation of one
- * allows (random sets of 30 matches reached 0.6). Hence a margin below
- * Moisan and Stival's usual one. */
+ * allows: with the limit at 1, 12, 10 and 2 of 40 random sets of 15, 30
+ * and 60 matches passed, none at 0.01. The price is paid by scenes whose
+ * inliers are barely more than the 7 a sample fits exactly (a dozen of 30
+ * matches), which it may now refuse as not shown to be geometry. */
 #define FMI_FALSE_ALARMS_F 0.01
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
                                const double F[9], const unsigned char *mask,

@@ -327,15 +327,29 @@ static fm_status run_batch(worker *workers, int threads, long long first,
   return FM_OK;
 }
 
+/* h into out's best and runner-up. A best that was locally optimised
+ * already (subsample `improved`) is not demoted to runner-up: the
+ * runner-up is a hypothesis that has not had its optimisation. */
+static void merge_hypothesis(const fmi_hypothesis *h, fmi_search_report *out,
+                             long long improved)
+{
+  if (!(h->score < HUGE_VAL))
+    return;
+  if (better(h->score, h->sample, h->solution, &out->best)) {
+    if (out->best.score < HUGE_VAL && out->best.sample != improved)
+      out->runner = out->best;
+    out->best = *h;
+  } else if (better(h->score, h->sample, h->solution, &out->runner))
+    out->runner = *h;
+}
+
 static void merge_batch(worker *workers, int threads, fmi_search_report *out,
-                        fmi_score_tally *tally)
+                        fmi_score_tally *tally, long long improved)
 {
   int t;
   for (t = 0; t < threads; t++) {
-    if (workers[t].best.score < HUGE_VAL)
-      keep_two_best(&workers[t].best, &out->best, &out->runner);
-    if (workers[t].runner.score < HUGE_VAL)
-      keep_two_best(&workers[t].runner, &out->best, &out->runner);
+    merge_hypothesis(&workers[t].best, out, improved);
+    merge_hypothesis(&workers[t].runner, out, improved);
     out->degenerate += workers[t].degenerate;
     tally->verified += workers[t].tally.verified;
     tally->consistent += workers[t].tally.consistent;
@@ -413,23 +427,24 @@ static long long run_first_rounds(worker *workers, int threads,
   run_batch(workers, used, 0, FMI_PILOT);
   for (t = 0; t < used; t++)
     workers[t].supports = NULL;
-  merge_batch(workers, used, out, tally);
+  merge_batch(workers, used, out, tally, -1);
   design_sprt(score, supports, &out->best, m->n);
   for (i = FMI_PILOT; (long long)i + FMI_PILOT < size; i += FMI_PILOT) {
     reset_workers(workers, used, out, score);
     run_batch(workers, used, (long long)i, (long long)i + FMI_PILOT);
-    merge_batch(workers, used, out, tally);
+    merge_batch(workers, used, out, tally, -1);
     update_sprt(score, tally, &out->best, m->n);
   }
   return (long long)i;
 }
 
-/* The local optimisation of the new best hypothesis and of the runner-up
- * (when the batches since the last one found two): a minimal sample's F
+/* The local optimisation of the new best hypothesis, and the cheaper
+ * reweighting of the runner-up (the second best of the hypotheses drawn
+ * since the last optimisation, when there is one): a minimal sample's F
  * carries the noise of its 7 matches, and with few matches the best raw
  * score may lead to a wrong basin while the runner-up's leads to the
- * scene's (plant of kusvod2: 30 matches, a third of the seeds lost so).
- * The better of the two optimised becomes the best. */
+ * scene's (plant of kusvod2, 30 matches: 8 of 30 seeds lost at 3 px
+ * without it, 5 with it). The better of the two becomes the best. */
 static void improve_two(const fmi_search_config *cfg, fmi_search_report *out)
 {
   cfg->improve(cfg->context, &out->best);
@@ -523,12 +538,10 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
     reset_workers(workers, threads, out, &score);
     run_batch(workers, threads, start, out->drawn + size);
     out->drawn += size;
-    merge_batch(workers, threads, out, &tally);
+    merge_batch(workers, threads, out, &tally, last_improved);
     if (out->best.sample != last_improved && out->best.score < HUGE_VAL) {
-      if (cfg->improve && (!getenv("RUN1") || out->drawn <= FMI_BATCH_MIN))
+      if (cfg->improve)
         improve_two(cfg, out);
-      else if (cfg->improve)
-        cfg->improve(cfg->context, &out->best);
       last_improved = out->best.sample;
     }
     out->runner.score = HUGE_VAL;

@@ -11,18 +11,43 @@
 
 #include "internal.h"
 
-static const double *point_of(const fmi_matches *m, int image, size_t i)
+/* The keys that group matches: FMI_KEY_IMAGE1 and FMI_KEY_IMAGE2 their
+ * point in that image, FMI_KEY_MATCH both (the match repeated whole). */
+enum { FMI_KEY_IMAGE1, FMI_KEY_IMAGE2, FMI_KEY_MATCH };
+
+/* The coordinates of match i's key into v; returns their number. */
+static int key_of(const fmi_matches *m, int key, size_t i, double v[4])
 {
-  return image == 1 ? &m->x1[2 * i] : &m->x2[2 * i];
+  if (key != FMI_KEY_IMAGE2) {
+    v[0] = m->x1[2 * i];
+    v[1] = m->x1[2 * i + 1];
+  }
+  if (key == FMI_KEY_IMAGE1)
+    return 2;
+  v[key == FMI_KEY_MATCH ? 2 : 0] = m->x2[2 * i];
+  v[key == FMI_KEY_MATCH ? 3 : 1] = m->x2[2 * i + 1];
+  return key == FMI_KEY_MATCH ? 4 : 2;
 }
 
-/* A hash of a point's coordinates (-0 taken as 0, since they compare
- * equal): their bits through SplitMix64's finaliser. */
-static uint64_t point_hash(const double p[2])
+static int same_key(const fmi_matches *m, int key, size_t i, size_t j)
+{
+  double a[4], b[4];
+  int k, count = key_of(m, key, i, a);
+  key_of(m, key, j, b);
+  for (k = 0; k < count; k++)
+    if (a[k] != b[k])
+      return 0;
+  return 1;
+}
+
+/* A hash of match i's key (-0 taken as 0, since they compare equal): the
+ * coordinates' bits through SplitMix64's finaliser. */
+static uint64_t key_hash(const fmi_matches *m, int key, size_t i)
 {
   uint64_t h = 0, bits;
-  int k;
-  for (k = 0; k < 2; k++) {
+  double p[4];
+  int k, count = key_of(m, key, i, p);
+  for (k = 0; k < count; k++) {
     double v = p[k] == 0 ? 0.0 : p[k];
     memcpy(&bits, &v, sizeof bits);
     h ^= bits + UINT64_C(0x9e3779b97f4a7c15) + (h << 6) + (h >> 2);
@@ -35,12 +60,12 @@ static uint64_t point_hash(const double p[2])
   return h;
 }
 
-/* The groups of image `image`: group ids into *group (NULL when no point
- * repeats), their number into *count. One pass over an open-addressing
- * table of at least 2 n slots (match index + 1; 0 empty); n below 2^32 - 1
- * (beyond, the points count as distinct). */
-static fm_status group_points(const fmi_matches *m, int image,
-                              size_t **group, size_t *count)
+/* The groups of matches with the same key: group ids into *group (NULL
+ * when no key repeats), their number into *count. One pass over an
+ * open-addressing table of at least 2 n slots (match index + 1; 0 empty);
+ * n below 2^32 - 1 (beyond, the keys count as distinct). */
+static fm_status group_keys(const fmi_matches *m, int key, size_t **group,
+                            size_t *count)
 {
   size_t slots = 1, i, k = 0, *id = NULL;
   uint32_t *table;
@@ -54,13 +79,10 @@ static fm_status group_points(const fmi_matches *m, int image,
   if (!table)
     return FM_ENOMEM;
   for (i = 0; i < m->n; i++) {
-    const double *p = point_of(m, image, i);
-    size_t at = (size_t)(point_hash(p) & (slots - 1));
-    for (; table[at] != 0; at = (at + 1) & (slots - 1)) {
-      const double *q = point_of(m, image, table[at] - 1);
-      if (p[0] == q[0] && p[1] == q[1])
+    size_t at = (size_t)(key_hash(m, key, i) & (slots - 1));
+    for (; table[at] != 0; at = (at + 1) & (slots - 1))
+      if (same_key(m, key, i, table[at] - 1))
         break;
-    }
     if (table[at] == 0) { /* a new point */
       table[at] = (uint32_t)(i + 1);
       if (id)
@@ -89,12 +111,16 @@ static fm_status group_points(const fmi_matches *m, int image,
 fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m)
 {
   fm_status status;
+  int key;
   memset(g, 0, sizeof *g);
-  status = group_points(m, 1, &g->group[0], &g->count[0]);
-  if (status == FM_OK)
-    status = group_points(m, 2, &g->group[1], &g->count[1]);
+  for (key = FMI_KEY_IMAGE1, status = FM_OK;
+       key <= FMI_KEY_MATCH && status == FM_OK; key++)
+    status = group_keys(m, key, &g->group[key], &g->count[key]);
   if (status == FM_OK && (g->group[0] || g->group[1])) {
-    size_t most = g->count[0] > g->count[1] ? g->count[0] : g->count[1];
+    size_t most = 0;
+    for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_MATCH; key++)
+      if (g->group[key] && g->count[key] > most)
+        most = g->count[key];
     g->members = malloc(most * sizeof *g->members);
     if (!g->members)
       status = FM_ENOMEM;
@@ -108,6 +134,7 @@ void fmi_point_groups_free(fmi_point_groups *g)
 {
   free(g->group[0]);
   free(g->group[1]);
+  free(g->group[2]);
   free(g->members);
   memset(g, 0, sizeof *g);
 }
@@ -123,27 +150,27 @@ static double choose(size_t count, int size)
 }
 
 /* The share of the size-subsets of the inliers (inlier[i] != 0) that hold
- * at most one match of each group of image `image`: the elementary
- * symmetric polynomial e_size of the groups' inlier counts (a subsample
- * picks size groups and one inlier of each) over C(inliers, size). */
-static double distinct_share(fmi_point_groups *g, int image,
+ * at most one match of each group of key `key`: the elementary symmetric
+ * polynomial e_size of the groups' inlier counts (a subsample picks size
+ * groups and one inlier of each) over C(inliers, size). */
+static double distinct_share(fmi_point_groups *g, int key,
                              const unsigned char *inlier, size_t n,
                              size_t inliers, int size)
 {
-  const size_t *group = g->group[image - 1];
+  const size_t *group = g->group[key];
   double e[FMI_SAMPLE_SIZE + 1];
   size_t i, k;
   int j;
   if (!group)
     return 1;
-  memset(g->members, 0, g->count[image - 1] * sizeof *g->members);
+  memset(g->members, 0, g->count[key] * sizeof *g->members);
   for (i = 0; i < n; i++)
     if (inlier[i])
       g->members[group[i]]++;
   e[0] = 1;
   for (j = 1; j <= size; j++)
     e[j] = 0;
-  for (k = 0; k < g->count[image - 1]; k++)
+  for (k = 0; k < g->count[key]; k++)
     if (g->members[k] > 0)
       for (j = size; j >= 1; j--)
         e[j] += (double)g->members[k] * e[j - 1];
@@ -159,10 +186,20 @@ double fmi_good_sample_probability(fmi_point_groups *g,
     return 0;
   /* Drawn without replacement: C(inliers, size) / C(n, size). */
   p = choose(inliers, size) / choose(n, size);
-  /* The two images' shares multiply as if independent: exact when the
-   * points of one image are all distinct, as for one-to-many matches. */
-  if (inlier && g)
-    p *= distinct_share(g, 1, inlier, n, inliers, size) *
-         distinct_share(g, 2, inlier, n, inliers, size);
+  /* The repeats of each image exclude subsamples as if independently,
+   * those of whole matches counted once (they repeat in both images):
+   * q1 q2 / q12, exact when one image's points are all distinct (as for
+   * one-to-many matches) or when every repeat is of whole matches, and at
+   * most min(q1, q2) (q12 >= both). When the two images' repeats link the
+   * same matches in other ways (a cycle of shared points, say) it may
+   * overstate the share, and the search stop early. */
+  if (inlier && g) {
+    double q12 = distinct_share(g, FMI_KEY_MATCH, inlier, n, inliers, size);
+    p = q12 > 0 ? p * distinct_share(g, FMI_KEY_IMAGE1, inlier, n, inliers,
+                                     size) *
+                      distinct_share(g, FMI_KEY_IMAGE2, inlier, n, inliers,
+                                     size) / q12
+                : 0;
+  }
   return p;
 }

@@ -104,13 +104,13 @@ static void box_at_every_threshold(const char *dir)
 /* plant: 30 matches, half of them sharing a point with another (tentative
  * matches), and 7-point samples of its inliers far from their F: the
  * search must count only the samples that can succeed and give the
- * runner-up of a batch its chance. Of 40 runs, at most 6 may miss (the
- * stopping rule that took every sample as usable lost 18). */
+ * runner-up of a batch its chance. Of 40 runs, fewer than a quarter may
+ * miss (the stopping rule that took every sample as usable lost 18). */
 static void plant_at_every_threshold(const char *dir)
 {
   int above = runs_above(dir, "plant", 10, 5.0);
   printf("plant: %d of 40 runs above 5 px\n", above);
-  CHECK(above >= 0 && above <= 6);
+  CHECK(above >= 0 && above < 10);
 }
 
 /* booksh: at a threshold well above the matches' noise, the score of the

@@ -105,6 +105,35 @@ static void test_against_enumeration(void)
       }
 }
 
+/* Repeats of whole matches only (both images at once): exact too. */
+static void test_whole_repeats(void)
+{
+  size_t n;
+  int trial;
+  fmi_rng rng;
+  fmi_rng_init(&rng, 6, 0);
+  for (n = 7; n <= N_MAX; n++)
+    for (trial = 0; trial < 4; trial++) {
+      fmi_matches m = matches(n);
+      fmi_point_groups g;
+      double p, exact;
+      size_t i;
+      for (i = 0; i < n; i++) {
+        size_t v = (size_t)(fmi_rng_uniform(&rng) * (double)(4 + trial * 3));
+        x1[2 * i] = (double)v;
+        x1[2 * i + 1] = 1;
+        x2[2 * i] = 2;
+        x2[2 * i + 1] = (double)v;
+        inlier[i] = fmi_rng_uniform(&rng) < 0.8;
+      }
+      CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
+      p = fmi_good_sample_probability(&g, inlier, n, count_inliers(n), 7);
+      exact = enumerated(n);
+      CHECK_NEAR(p, exact, 1e-12 * fmax(exact, 1e-300));
+      fmi_point_groups_free(&g);
+    }
+}
+
 /* Distinct points: C(I, 7) / C(n, 7), and no groups are kept. */
 static void test_distinct_points(void)
 {
@@ -119,7 +148,7 @@ static void test_distinct_points(void)
     inlier[i] = i < 9;
   }
   CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
-  CHECK(g.group[0] == NULL && g.group[1] == NULL);
+  CHECK(g.group[0] == NULL && g.group[1] == NULL && g.group[2] == NULL);
   /* C(9, 7) / C(12, 7) = 36 / 792 */
   CHECK_NEAR(fmi_good_sample_probability(&g, inlier, 12, 9, 7), 36.0 / 792,
              1e-15);
@@ -180,6 +209,7 @@ static void test_samples_grow(void)
 int main(void)
 {
   test_against_enumeration();
+  test_whole_repeats();
   test_distinct_points();
   test_groups();
   test_samples_grow();

@@ -94,7 +94,11 @@ double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
     beside += scratch[i] > band && scratch[i] <= FMI_CHANCE_BESIDE * band;
   /* Distances up to b from a line make a strip 2 b wide: a match spread
    * evenly over image 2 lands in it at least as often as 2 b over the
-   * larger side of the points' box. Up to three solutions a subsample. */
-  return fmi_log_false_alarms(m->n, FMI_SAMPLE_SIZE, 3, count, beside,
+   * larger side of the points' box. Up to three solutions a subsample.
+   * The band is not given but the largest inlier distance, one of the
+   * n - 7 that the matches outside the sample could set: each choice is
+   * one more test (Moisan and Stival's factor n - 7). */
+  return log((double)(m->n - FMI_SAMPLE_SIZE)) +
+         fmi_log_false_alarms(m->n, FMI_SAMPLE_SIZE, 3, count, beside,
                               extent > 0 ? 2 * band / extent : 1);
 }

@@ -590,8 +590,8 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * their band by chance, when `beside` matches lie beside it and a match
  * lands in the band with probability at least `least`.
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
- * coordinates) with count matches (mask) as close to their epipolar lines
- * as those of F. scratch: n doubles. */
+ * coordinates) whose band is set by its inliers (mask), count of them
+ * independent (fmi_distinct_inliers), n > 7. scratch: n doubles. */
 #define FMI_CHANCE_BESIDE 5.0
 double fmi_log_false_alarms(size_t n, int sample, double solutions,
                             size_t count, size_t beside, double least);
@@ -819,6 +819,12 @@ void fmi_point_groups_free(fmi_point_groups *g);
 double fmi_good_sample_probability(fmi_point_groups *g,
                                    const unsigned char *inlier, size_t n,
                                    size_t inliers, int size);
+/* The inliers (inlier[i] != 0, `inliers` of them) as independent events:
+ * the fewer of their distinct points in image 1 and in image 2 (matches
+ * of one point land near their lines together: an epipole on that point
+ * puts them all on theirs); inliers when g is NULL. */
+size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
+                            size_t n, size_t inliers);
 /* Local optimisation (local_opt.c): the context the search's `improve`
  * callback fmi_local_optimisation gets. */
 typedef struct fmi_lo_context {

@@ -582,22 +582,18 @@ typedef struct ransac_fit {
 
 /* FM_OK when the fit's inliers are more than matches without a common
  * geometry would gather (random matches, say, which some F always fits
- * within their noise): fewer than FMI_FALSE_ALARMS_F such F expected a
- * contrario; FM_EDEGENERATE with a message otherwise. The count covers the
- * F of minimal subsamples, but the fit is optimised over its inliers and
- * so fits chance matches more tightly than those; and a search that draws
- * many subsamples finds the rare chance F that an expectation of one
- * allows: with the limit at 1, 12, 10 and 2 of 40 random sets of 15, 30
- * and 60 matches passed, none at 0.01. The price is paid by scenes whose
- * inliers are barely more than the 7 a sample fits exactly (a dozen of 30
- * matches), which it may now refuse as not shown to be geometry. */
-#define FMI_FALSE_ALARMS_F 0.01
+ * within their noise): fewer than one such F expected a contrario;
+ * FM_EDEGENERATE with a message otherwise. Matches that share a point
+ * count once (groups): an F whose epipole lies on a point matched many
+ * times puts all those matches on their lines at once. */
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
-                               const double F[9], const unsigned char *mask,
-                               size_t count, double *scratch)
+                               fmi_point_groups *groups, const double F[9],
+                               const unsigned char *mask, size_t count,
+                               double *scratch)
 {
-  double lfa = fmi_log_false_alarms_F(m, F, mask, count, scratch);
-  if (lfa < log(FMI_FALSE_ALARMS_F))
+  double lfa = fmi_log_false_alarms_F(
+      m, F, mask, fmi_distinct_inliers(groups, mask, m->n, count), scratch);
+  if (lfa < 0)
     return FM_OK;
   fmi_message_set(self->message, "the %zu inliers of the best F are no more "
                   "than chance gathers (%.3g such F expected from matches "
@@ -613,6 +609,7 @@ static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
  * say, do not: then another fit may). */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
+                                 fmi_point_groups *groups,
                                  const fmi_hypothesis *start, double tau,
                                  double margin, int stop, double *scratch,
                                  ransac_fit *best, unsigned char *best_mask,
@@ -637,7 +634,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
   fit.inliers = fm_result_inlier_count(r);
-  status = beyond_chance(self, m, fit.F, r->inliers, fit.inliers, scratch);
+  status = beyond_chance(self, m, groups, fit.F, r->inliers, fit.inliers,
+                         scratch);
   if (status == FM_OK)
     status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
   if (status != FM_OK)
@@ -671,15 +669,15 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   winner = ransac_search(self, r, m, tau, budget, groups, scratch, &rep);
   if (winner != FM_OK)
     return winner;
-  winner = keep_better_fit(self, r, m, &rep.best, tau, margin, rep.stop,
-                           scratch, best, best_mask, sigma);
+  winner = keep_better_fit(self, r, m, groups, &rep.best, tau, margin,
+                           rep.stop, scratch, best, best_mask, sigma);
   if (winner == FM_ENOMEM)
     return winner;
   other = plane_parallax(self, m, fmax(tau, FMI_NOISE_SIGMAS * *sigma),
                          rep.best.support / 2, rep.drawn, scratch, &plane);
   if (other == FM_OK && plane.score < HUGE_VAL)
-    other = keep_better_fit(self, r, m, &plane, tau, margin, rep.stop,
-                            scratch, best, best_mask, &other_sigma);
+    other = keep_better_fit(self, r, m, groups, &plane, tau, margin,
+                            rep.stop, scratch, best, best_mask, &other_sigma);
   return other == FM_ENOMEM ? other : winner;
 }
 

@@ -503,6 +503,25 @@ static void test_undetermined(void)
   }
 }
 
+/* A few clean matches are geometry, not chance: 8 to 12 noisy matches of
+ * a scene, no false ones, give F (the a-contrario count that asked for
+ * fewer than 0.01 chance F refused 8). */
+static void test_few_clean_matches(void)
+{
+  size_t n;
+  for (n = 8; n <= 12; n += 2) {
+    fm_result *r = NULL;
+    double F[9];
+    CHECK(make_scene(&noisy, SCENE_GENERAL, n, 0.3, 0, 3));
+    CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
+    if (r) {
+      fm_result_get_F(r, F);
+      CHECK(fm_result_inlier_count(r) == n);
+    }
+    fm_result_free(r);
+  }
+}
+
 /* Matches without any common geometry: some F always fits a few of them
  * within their noise, and ransac must not report it. 5 random sets of
  * each size, every one refused; and the same test keeps a scene with 80 %
@@ -657,6 +676,7 @@ int main(void)
   test_plane_found_last();
   test_undetermined();
   test_no_geometry();
+  test_few_clean_matches();
   test_threshold_insensitive();
   test_threshold_beyond_cap();
   test_sorted();

@@ -206,6 +206,26 @@ static void test_samples_grow(void)
   fmi_point_groups_free(&g);
 }
 
+/* Inliers as independent events: the fewer distinct points of the two
+ * images. */
+static void test_distinct_inliers(void)
+{
+  fmi_matches m = matches(6);
+  fmi_point_groups g;
+  size_t i;
+  for (i = 0; i < 6; i++) {
+    x1[2 * i] = (double)(i / 3); /* two points, three matches each */
+    x1[2 * i + 1] = 0;
+    x2[2 * i] = (double)i;
+    x2[2 * i + 1] = 0;
+    inlier[i] = i != 5;
+  }
+  CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
+  CHECK(fmi_distinct_inliers(&g, inlier, 6, 5) == 2);
+  CHECK(fmi_distinct_inliers(NULL, inlier, 6, 5) == 5);
+  fmi_point_groups_free(&g);
+}
+
 int main(void)
 {
   test_against_enumeration();
@@ -213,5 +233,6 @@ int main(void)
   test_distinct_points();
   test_groups();
   test_samples_grow();
+  test_distinct_inliers();
   return test_finish("test_subsets");
 }

@@ -590,8 +590,8 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * their band by chance, when `beside` matches lie beside it and a match
  * lands in the band with probability at least `least`.
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
- * coordinates) with count matches (mask) as close to their epipolar lines
- * as those of F. scratch: n doubles. */
+ * coordinates) whose band is set by its inliers (mask), count of them
+ * independent (fmi_distinct_inliers), n > 7. scratch: n doubles. */
 #define FMI_CHANCE_BESIDE 5.0
 double fmi_log_false_alarms(size_t n, int sample, double solutions,
                             size_t count, size_t beside, double least);
@@ -736,6 +736,14 @@ typedef struct fmi_hypothesis {
 enum { FMI_STOP_NONE, FMI_STOP_ALL_DRAWN, FMI_STOP_CONFIDENCE,
        FMI_STOP_MAX_ITERATIONS, FMI_STOP_ALL_DEGENERATE };
 
+/* Matches that share a point (subsets.c): group[k][i] is the group of
+ * match i's point in image k + 1 (matches of one point share it), and
+ * group[2][i] that of the whole match (repeated in both images); NULL
+ * when none repeats; count[k] groups; members is scratch for as many
+ * counts as the most groups. */
+typedef struct fmi_point_groups {
+  size_t *group[3], count[3], *members;
+} fmi_point_groups;
 typedef struct fmi_search_config {
   fmi_score_config score;
   const fmi_sampler *sampler;
@@ -744,9 +752,16 @@ typedef struct fmi_search_config {
   int adaptive;      /* stop at `confidence` from the best support */
   double confidence;
   int threads;
+  /* The matches' shared points, NULL when not known: the stopping rule
+   * then takes every subsample of inliers to be usable. */
+  fmi_point_groups *groups;
   /* Called after a batch of subsamples that changed the best hypothesis
    * (local optimisation); may replace it by a better one. */
   void (*improve)(void *context, fmi_hypothesis *best);
+  /* With improve, called on the runner-up (the second best of the
+   * hypotheses drawn since the last improve, never one improved before;
+   * NULL: none); the better of the two becomes the best. */
+  void (*improve_runner)(void *context, fmi_hypothesis *runner);
   void *context;
   /* The minimal solver: NULL for the 7-point kernel (with the oriented
    * epipolar test), else one that turns the sample_size matches idx of m
@@ -759,6 +774,7 @@ typedef struct fmi_search_config {
 
 typedef struct fmi_search_report {
   fmi_hypothesis best;      /* score HUGE_VAL when nothing was found */
+  fmi_hypothesis runner;    /* the runner-up since the last improve */
   long long drawn, degenerate;
   int stop;                 /* FMI_STOP_* */
 } fmi_search_report;
@@ -792,6 +808,23 @@ long long fmi_samples_needed(double inlier_ratio, double confidence,
 /* The same for subsamples of `size` matches. */
 long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
                                    long long cap, int size);
+/* The same from the probability `good` that one subsample is good. */
+long long fmi_samples_needed_for(double good, double confidence,
+                                 long long cap);
+fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m);
+void fmi_point_groups_free(fmi_point_groups *g);
+/* The probability that a uniform subsample of `size` of the n matches
+ * holds only inliers (inlier[i] != 0, `inliers` of them) and no point
+ * twice in either image; with inlier or g NULL, only the first. */
+double fmi_good_sample_probability(fmi_point_groups *g,
+                                   const unsigned char *inlier, size_t n,
+                                   size_t inliers, int size);
+/* The inliers (inlier[i] != 0, `inliers` of them) as independent events:
+ * the fewer of their distinct points in image 1 and in image 2 (matches
+ * of one point land near their lines together: an epipole on that point
+ * puts them all on theirs); inliers when g is NULL. */
+size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
+                            size_t n, size_t inliers);
 /* Local optimisation (local_opt.c): the context the search's `improve`
  * callback fmi_local_optimisation gets. */
 typedef struct fmi_lo_context {
@@ -806,6 +839,8 @@ typedef struct fmi_lo_context {
   size_t *pool; /* n: the inliers of the hypothesis */
 } fmi_lo_context;
 void fmi_local_optimisation(void *context, fmi_hypothesis *best);
+/* Its reweighting alone, from *best: cheaper, for a runner-up. */
+void fmi_reweighted_optimisation(void *context, fmi_hypothesis *best);
 /* The most rows a reweighted fit of local_opt.c takes of n matches. */
 size_t fmi_lo_row_count(size_t n);
 

@@ -17,6 +17,12 @@
  * checked often at first and the thread start-up cost stays small. */
 #define FMI_BATCH_MIN 64
 #define FMI_BATCH_MAX 4096
+/* The first batch runs in rounds of this many subsamples, the SPRT
+ * re-designed after each; the first round, the pilot, is scored in full. */
+#define FMI_PILOT 8
+/* A round over fewer matches than this is shorter than starting threads:
+ * it runs in the calling thread (the result is the same). */
+#define FMI_ROUND_THREADS_MIN 65536
 
 /* Verifying a match costs about 1 unit; solving a subsample about this
  * many (the t_M of the SPRT, measured on the kernel); m_S: hypotheses per
@@ -36,7 +42,13 @@ long long fmi_samples_needed(double inlier_ratio, double confidence,
 long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
                                    long long cap, int size)
 {
-  double good = pow(inlier_ratio, size), m;
+  return fmi_samples_needed_for(pow(inlier_ratio, size), confidence, cap);
+}
+
+long long fmi_samples_needed_for(double good, double confidence,
+                                 long long cap)
+{
+  double m;
   if (good >= 1)
     return 1;
   if (!(good > 0))
@@ -73,7 +85,10 @@ typedef struct worker {
   long long first, last;  /* subsamples first .. last - 1 */
   double bound;           /* the best score before the batch */
   double *scratch;        /* n doubles */
-  fmi_hypothesis best;
+  /* In the pilot: the support of hypothesis s of subsample k at
+   * [k * FM_MAX_SOLUTIONS + s]; NULL otherwise. */
+  size_t *supports;
+  fmi_hypothesis best, runner; /* the two best of its share */
   long long degenerate;
   fmi_score_tally tally;  /* over the hypotheses the SPRT rejected */
 } worker;
@@ -170,6 +185,18 @@ static int better(double score, long long sample, int solution,
          (sample == than->sample && solution < than->solution);
 }
 
+/* h into the two best hypotheses *first and *second (score HUGE_VAL:
+ * none yet). */
+static void keep_two_best(const fmi_hypothesis *h, fmi_hypothesis *first,
+                          fmi_hypothesis *second)
+{
+  if (better(h->score, h->sample, h->solution, first)) {
+    *second = *first;
+    *first = *h;
+  } else if (better(h->score, h->sample, h->solution, second))
+    *second = *h;
+}
+
 static void *run_worker(void *arg)
 {
   worker *w = arg;
@@ -199,17 +226,21 @@ static void *run_worker(void *arg)
           (!w->cfg->solve && !orientation_consistent(m, Fn[s], idx)))
         continue;
       score = fmi_score(&w->score, m, F, bound, w->scratch, &support, &tally);
+      if (w->supports && score < HUGE_VAL)
+        w->supports[k * FM_MAX_SOLUTIONS + s] = support;
       if (tally.rejected && w->score.sprt_A > 1) {
         w->tally.verified += tally.verified;
         w->tally.consistent += tally.consistent;
         w->tally.rejected++;
       }
-      if (score < HUGE_VAL && better(score, k, s, &w->best)) {
-        memcpy(w->best.F, F, sizeof w->best.F);
-        w->best.score = score;
-        w->best.support = support;
-        w->best.sample = k;
-        w->best.solution = s;
+      if (score < HUGE_VAL) {
+        fmi_hypothesis h;
+        memcpy(h.F, F, sizeof h.F);
+        h.score = score;
+        h.support = support;
+        h.sample = k;
+        h.solution = s;
+        keep_two_best(&h, &w->best, &w->runner);
       }
     }
   }
@@ -249,6 +280,31 @@ static void update_sprt(fmi_score_config *score, const fmi_score_tally *t,
   score->sprt_A = fmi_sprt_threshold(delta, epsilon);
 }
 
+/* The SPRT for the rest of the first batch, from the pilot's hypotheses
+ * (supports, SIZE_MAX where none was scored): delta the median share of
+ * matches consistent with them (nearly all are bad models whenever the
+ * test can pay), epsilon the best's. A prior guess of delta cannot serve:
+ * how many matches a bad model gathers depends on the band and on how the
+ * matches spread, and a guess below it leaves the test rejecting nothing
+ * (Chum-Matas 2008 estimate both as the search goes). The prior guess
+ * stays when the pilot scored fewer than 3 hypotheses. */
+static void design_sprt(fmi_score_config *score,
+                        const size_t supports[FMI_PILOT * FM_MAX_SOLUTIONS],
+                        const fmi_hypothesis *best, size_t n)
+{
+  double seen[FMI_PILOT * FM_MAX_SOLUTIONS];
+  size_t i, count = 0, slots = FMI_PILOT * FM_MAX_SOLUTIONS;
+  fmi_score_tally none = {0, 0, 0};
+  for (i = 0; i < slots; i++)
+    if (supports[i] != SIZE_MAX)
+      seen[count++] = (double)supports[i];
+  if (count < 3)
+    return;
+  score->sprt_delta =
+      fmax(1e-4, fmi_select(seen, count, count / 2) / (double)n);
+  update_sprt(score, &none, best, n);
+}
+
 static fm_status run_batch(worker *workers, int threads, long long first,
                            long long last)
 {
@@ -271,15 +327,29 @@ static fm_status run_batch(worker *workers, int threads, long long first,
   return FM_OK;
 }
 
+/* h into out's best and runner-up. A best that was locally optimised
+ * already (subsample `improved`) is not demoted to runner-up: the
+ * runner-up is a hypothesis that has not had its optimisation. */
+static void merge_hypothesis(const fmi_hypothesis *h, fmi_search_report *out,
+                             long long improved)
+{
+  if (!(h->score < HUGE_VAL))
+    return;
+  if (better(h->score, h->sample, h->solution, &out->best)) {
+    if (out->best.score < HUGE_VAL && out->best.sample != improved)
+      out->runner = out->best;
+    out->best = *h;
+  } else if (better(h->score, h->sample, h->solution, &out->runner))
+    out->runner = *h;
+}
+
 static void merge_batch(worker *workers, int threads, fmi_search_report *out,
-                        fmi_score_tally *tally)
+                        fmi_score_tally *tally, long long improved)
 {
   int t;
   for (t = 0; t < threads; t++) {
-    const fmi_hypothesis *h = &workers[t].best;
-    if (h->score < HUGE_VAL &&
-        better(h->score, h->sample, h->solution, &out->best))
-      out->best = *h;
+    merge_hypothesis(&workers[t].best, out, improved);
+    merge_hypothesis(&workers[t].runner, out, improved);
     out->degenerate += workers[t].degenerate;
     tally->verified += workers[t].tally.verified;
     tally->consistent += workers[t].tally.consistent;
@@ -297,6 +367,7 @@ static void reset_workers(worker *workers, int threads,
     workers[t].bound = out->best.score;
     workers[t].best.score = HUGE_VAL;
     workers[t].best.sample = -1;
+    workers[t].runner = workers[t].best;
     workers[t].degenerate = 0;
     memset(&workers[t].tally, 0, sizeof workers[t].tally);
   }
@@ -331,6 +402,83 @@ static void free_workers(worker *workers, int threads)
   free(workers);
 }
 
+/* All but the last round of a first batch of size subsamples, merged
+ * into out: the pilot (subsamples 0 .. FMI_PILOT - 1 scored in full, the
+ * SPRT in score designed from them), then rounds of FMI_PILOT, each
+ * re-designing the test from the best hypothesis so far (Chum-Matas 2008
+ * do so at every new best; in one batch the test could not improve, and
+ * with a pessimistic epsilon it rejects few). Returns the first subsample
+ * of the last round, which the caller runs. */
+static long long run_first_rounds(worker *workers, int threads,
+                                  const fmi_matches *m, long long size,
+                                  fmi_score_config *score,
+                                  fmi_search_report *out,
+                                  fmi_score_tally *tally)
+{
+  size_t supports[FMI_PILOT * FM_MAX_SOLUTIONS], i;
+  fmi_score_config full = *score;
+  int t, used = m->n >= FMI_ROUND_THREADS_MIN ? threads : 1;
+  for (i = 0; i < FMI_PILOT * FM_MAX_SOLUTIONS; i++)
+    supports[i] = SIZE_MAX;
+  full.sprt_A = 0;
+  reset_workers(workers, used, out, &full);
+  for (t = 0; t < used; t++)
+    workers[t].supports = supports;
+  run_batch(workers, used, 0, FMI_PILOT);
+  for (t = 0; t < used; t++)
+    workers[t].supports = NULL;
+  merge_batch(workers, used, out, tally, -1);
+  design_sprt(score, supports, &out->best, m->n);
+  for (i = FMI_PILOT; (long long)i + FMI_PILOT < size; i += FMI_PILOT) {
+    reset_workers(workers, used, out, score);
+    run_batch(workers, used, (long long)i, (long long)i + FMI_PILOT);
+    merge_batch(workers, used, out, tally, -1);
+    update_sprt(score, tally, &out->best, m->n);
+  }
+  return (long long)i;
+}
+
+/* The local optimisation of the new best hypothesis, and the cheaper
+ * reweighting of the runner-up (the second best of the hypotheses drawn
+ * since the last optimisation, when there is one): a minimal sample's F
+ * carries the noise of its 7 matches, and with few matches the best raw
+ * score may lead to a wrong basin while the runner-up's leads to the
+ * scene's (plant of kusvod2, 30 matches: 8 of 30 seeds lost at 3 px
+ * without it, 5 with it). The better of the two becomes the best. */
+static void improve_two(const fmi_search_config *cfg, fmi_search_report *out)
+{
+  cfg->improve(cfg->context, &out->best);
+  if (cfg->improve_runner && out->runner.score < HUGE_VAL) {
+    fmi_hypothesis h = out->runner;
+    cfg->improve_runner(cfg->context, &h);
+    if (better(h.score, h.sample, h.solution, &out->best))
+      out->best = h;
+  }
+}
+
+/* Subsamples needed for `confidence` that one was good, from the best
+ * hypothesis's inliers (within the band, as the score counts them): drawn
+ * without replacement, and, when matches share points (cfg->groups, the
+ * 7-point kernel's samples; mask: n bytes), holding no point twice. */
+static long long samples_needed(const fmi_matches *m,
+                                const fmi_search_config *cfg,
+                                const fmi_hypothesis *best,
+                                unsigned char *mask)
+{
+  int size = cfg->solve ? cfg->sample_size : FMI_SAMPLE_SIZE;
+  size_t i, inliers = best->support;
+  if (mask) {
+    double tau2 = cfg->score.threshold * cfg->score.threshold;
+    for (i = 0, inliers = 0; i < m->n; i++) {
+      mask[i] = fmi_match_residual(cfg->score.residual, m, best->F, i) < tau2;
+      inliers += mask[i];
+    }
+  }
+  return fmi_samples_needed_for(
+      fmi_good_sample_probability(cfg->groups, mask, m->n, inliers, size),
+      cfg->confidence, cfg->max_samples);
+}
+
 /* The order in which the scorer verifies the matches: a permutation drawn
  * from the seed, so that the SPRT sees a fair sample of them first however
  * the input is sorted (outliers first, say). */
@@ -363,32 +511,41 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
   fmi_score_tally tally = {0, 0, 0};
   worker *workers = new_workers(m, cfg, threads);
   size_t *order = verification_order(m->n, cfg->seed);
-  if (!workers || !order) {
+  int grouped = cfg->groups && !cfg->solve;
+  unsigned char *mask = grouped ? malloc(m->n) : NULL;
+  if (!workers || !order || (grouped && !mask)) {
     if (workers)
       free_workers(workers, threads);
     free(order);
+    free(mask);
     return FM_ENOMEM;
   }
   score.order = order;
   memset(out, 0, sizeof *out);
   out->best.score = HUGE_VAL;
   out->best.sample = -1;
+  out->runner = out->best;
   out->stop = FMI_STOP_ALL_DRAWN;
   while (out->drawn < needed) {
-    long long size = out->drawn / 2;
+    long long size = out->drawn / 2, start = out->drawn;
     size = size < FMI_BATCH_MIN ? FMI_BATCH_MIN
                                 : (size > FMI_BATCH_MAX ? FMI_BATCH_MAX : size);
     if (size > needed - out->drawn)
       size = needed - out->drawn;
+    if (start == 0 && cfg->adaptive && score.sprt_A > 0 && size > FMI_PILOT)
+      start = run_first_rounds(workers, threads, m, size, &score, out,
+                               &tally);
     reset_workers(workers, threads, out, &score);
-    run_batch(workers, threads, out->drawn, out->drawn + size);
+    run_batch(workers, threads, start, out->drawn + size);
     out->drawn += size;
-    merge_batch(workers, threads, out, &tally);
+    merge_batch(workers, threads, out, &tally, last_improved);
     if (out->best.sample != last_improved && out->best.score < HUGE_VAL) {
-      last_improved = out->best.sample;
       if (cfg->improve)
-        cfg->improve(cfg->context, &out->best);
+        improve_two(cfg, out);
+      last_improved = out->best.sample;
     }
+    out->runner.score = HUGE_VAL;
+    out->runner.sample = -1;
     if (out->degenerate == out->drawn &&
         out->drawn >= fmi_samples_degenerate_limit(cfg->confidence)) {
       out->stop = FMI_STOP_ALL_DEGENERATE;
@@ -403,9 +560,7 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
       if (!(out->best.score < HUGE_VAL))
         score.sprt_A = 0;
       if (out->best.score < HUGE_VAL) {
-        long long k = fmi_samples_needed_sized(
-            (double)out->best.support / (double)m->n, cfg->confidence,
-            cfg->max_samples, cfg->solve ? cfg->sample_size : FMI_SAMPLE_SIZE);
+        long long k = samples_needed(m, cfg, &out->best, mask);
         if (k < needed)
           needed = k;
       }
@@ -416,5 +571,6 @@ fm_status fmi_search(const fmi_matches *m, const fmi_search_config *cfg,
                                           : FMI_STOP_MAX_ITERATIONS;
   free_workers(workers, threads);
   free(order);
+  free(mask);
   return FM_OK;
 }

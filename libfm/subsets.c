@@ -1,0 +1,225 @@
+/* How likely a uniform subsample is one that can give the scene's F: all
+ * inliers, and no point twice. Feature matchers propose several candidate
+ * matches for one point (tentative correspondences: about half of the
+ * matches of every kusvod2 pair share a point with another), at most one
+ * of which is right, and a subsample holding two matches of one point is
+ * degenerate (search.c). The stopping rule of eq. (30), which counts every
+ * subsample drawn, must then count only those that can succeed. */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/* The keys that group matches: FMI_KEY_IMAGE1 and FMI_KEY_IMAGE2 their
+ * point in that image, FMI_KEY_MATCH both (the match repeated whole). */
+enum { FMI_KEY_IMAGE1, FMI_KEY_IMAGE2, FMI_KEY_MATCH };
+
+/* The coordinates of match i's key into v; returns their number. */
+static int key_of(const fmi_matches *m, int key, size_t i, double v[4])
+{
+  if (key != FMI_KEY_IMAGE2) {
+    v[0] = m->x1[2 * i];
+    v[1] = m->x1[2 * i + 1];
+  }
+  if (key == FMI_KEY_IMAGE1)
+    return 2;
+  v[key == FMI_KEY_MATCH ? 2 : 0] = m->x2[2 * i];
+  v[key == FMI_KEY_MATCH ? 3 : 1] = m->x2[2 * i + 1];
+  return key == FMI_KEY_MATCH ? 4 : 2;
+}
+
+static int same_key(const fmi_matches *m, int key, size_t i, size_t j)
+{
+  double a[4], b[4];
+  int k, count = key_of(m, key, i, a);
+  key_of(m, key, j, b);
+  for (k = 0; k < count; k++)
+    if (a[k] != b[k])
+      return 0;
+  return 1;
+}
+
+/* A hash of match i's key (-0 taken as 0, since they compare equal): the
+ * coordinates' bits through SplitMix64's finaliser. */
+static uint64_t key_hash(const fmi_matches *m, int key, size_t i)
+{
+  uint64_t h = 0, bits;
+  double p[4];
+  int k, count = key_of(m, key, i, p);
+  for (k = 0; k < count; k++) {
+    double v = p[k] == 0 ? 0.0 : p[k];
+    memcpy(&bits, &v, sizeof bits);
+    h ^= bits + UINT64_C(0x9e3779b97f4a7c15) + (h << 6) + (h >> 2);
+    h ^= h >> 30;
+    h *= UINT64_C(0xbf58476d1ce4e5b9);
+    h ^= h >> 27;
+    h *= UINT64_C(0x94d049bb133111eb);
+    h ^= h >> 31;
+  }
+  return h;
+}
+
+/* The groups of matches with the same key: group ids into *group (NULL
+ * when no key repeats), their number into *count. One pass over an
+ * open-addressing table of at least 2 n slots (match index + 1; 0 empty);
+ * n below 2^32 - 1 (beyond, the keys count as distinct). */
+static fm_status group_keys(const fmi_matches *m, int key, size_t **group,
+                            size_t *count)
+{
+  size_t slots = 1, i, k = 0, *id = NULL;
+  uint32_t *table;
+  *group = NULL;
+  *count = m->n;
+  if (m->n >= UINT32_MAX)
+    return FM_OK;
+  while (slots < 2 * m->n)
+    slots *= 2;
+  table = calloc(slots, sizeof *table);
+  if (!table)
+    return FM_ENOMEM;
+  for (i = 0; i < m->n; i++) {
+    size_t at = (size_t)(key_hash(m, key, i) & (slots - 1));
+    for (; table[at] != 0; at = (at + 1) & (slots - 1))
+      if (same_key(m, key, i, table[at] - 1))
+        break;
+    if (table[at] == 0) { /* a new point */
+      table[at] = (uint32_t)(i + 1);
+      if (id)
+        id[i] = k++;
+      continue;
+    }
+    if (!id) { /* the first repeat: ids for the matches so far */
+      size_t j;
+      id = malloc(m->n * sizeof *id);
+      if (!id) {
+        free(table);
+        return FM_ENOMEM;
+      }
+      for (j = 0; j < i; j++)
+        id[j] = j;
+      k = i;
+    }
+    id[i] = id[table[at] - 1];
+  }
+  free(table);
+  *group = id;
+  *count = id ? k : m->n;
+  return FM_OK;
+}
+
+fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m)
+{
+  fm_status status;
+  int key;
+  memset(g, 0, sizeof *g);
+  for (key = FMI_KEY_IMAGE1, status = FM_OK;
+       key <= FMI_KEY_MATCH && status == FM_OK; key++)
+    status = group_keys(m, key, &g->group[key], &g->count[key]);
+  if (status == FM_OK && (g->group[0] || g->group[1])) {
+    size_t most = 0;
+    for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_MATCH; key++)
+      if (g->group[key] && g->count[key] > most)
+        most = g->count[key];
+    g->members = malloc(most * sizeof *g->members);
+    if (!g->members)
+      status = FM_ENOMEM;
+  }
+  if (status != FM_OK)
+    fmi_point_groups_free(g);
+  return status;
+}
+
+void fmi_point_groups_free(fmi_point_groups *g)
+{
+  free(g->group[0]);
+  free(g->group[1]);
+  free(g->group[2]);
+  free(g->members);
+  memset(g, 0, sizeof *g);
+}
+
+/* C(count, size) for count >= size, as a double. */
+static double choose(size_t count, int size)
+{
+  double c = 1;
+  int j;
+  for (j = 0; j < size; j++)
+    c *= (double)(count - (size_t)j) / (double)(j + 1);
+  return c;
+}
+
+/* The share of the size-subsets of the inliers (inlier[i] != 0) that hold
+ * at most one match of each group of key `key`: the elementary symmetric
+ * polynomial e_size of the groups' inlier counts (a subsample picks size
+ * groups and one inlier of each) over C(inliers, size). */
+static double distinct_share(fmi_point_groups *g, int key,
+                             const unsigned char *inlier, size_t n,
+                             size_t inliers, int size)
+{
+  const size_t *group = g->group[key];
+  double e[FMI_SAMPLE_SIZE + 1];
+  size_t i, k;
+  int j;
+  if (!group)
+    return 1;
+  memset(g->members, 0, g->count[key] * sizeof *g->members);
+  for (i = 0; i < n; i++)
+    if (inlier[i])
+      g->members[group[i]]++;
+  e[0] = 1;
+  for (j = 1; j <= size; j++)
+    e[j] = 0;
+  for (k = 0; k < g->count[key]; k++)
+    if (g->members[k] > 0)
+      for (j = size; j >= 1; j--)
+        e[j] += (double)g->members[k] * e[j - 1];
+  return e[size] / choose(inliers, size);
+}
+
+double fmi_good_sample_probability(fmi_point_groups *g,
+                                   const unsigned char *inlier, size_t n,
+                                   size_t inliers, int size)
+{
+  double p;
+  if (inliers < (size_t)size || n < (size_t)size || size > FMI_SAMPLE_SIZE)
+    return 0;
+  /* Drawn without replacement: C(inliers, size) / C(n, size). */
+  p = choose(inliers, size) / choose(n, size);
+  /* The repeats of each image exclude subsamples as if independently,
+   * those of whole matches counted once (they repeat in both images):
+   * q1 q2 / q12, exact when one image's points are all distinct (as for
+   * one-to-many matches) or when every repeat is of whole matches, and at
+   * most min(q1, q2) (q12 >= both). When the two images' repeats link the
+   * same matches in other ways (a cycle of shared points, say) it may
+   * overstate the share, and the search stop early. */
+  if (inlier && g) {
+    double q12 = distinct_share(g, FMI_KEY_MATCH, inlier, n, inliers, size);
+    p = q12 > 0 ? p * distinct_share(g, FMI_KEY_IMAGE1, inlier, n, inliers,
+                                     size) *
+                      distinct_share(g, FMI_KEY_IMAGE2, inlier, n, inliers,
+                                     size) / q12
+                : 0;
+  }
+  return p;
+}
+
+size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
+                            size_t n, size_t inliers)
+{
+  size_t least = inliers, i, k, seen;
+  int key;
+  for (key = FMI_KEY_IMAGE1; g && key <= FMI_KEY_IMAGE2; key++) {
+    const size_t *group = g->group[key];
+    if (!group)
+      continue;
+    memset(g->members, 0, g->count[key] * sizeof *g->members);
+    for (i = 0; i < n; i++)
+      if (inlier[i])
+        g->members[group[i]] = 1;
+    for (k = 0, seen = 0; k < g->count[key]; k++)
+      seen += g->members[k];
+    least = seen < least ? seen : least;
+  }
+  return least;
+}

@@ -65,6 +65,20 @@ static size_t count_inliers(size_t n)
   return c;
 }
 
+/* fmi_good_sample_probability of the first n matches against the
+ * enumeration. */
+static void check_share(size_t n)
+{
+  fmi_matches m = matches(n);
+  fmi_point_groups g;
+  double p, exact;
+  CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
+  p = fmi_good_sample_probability(&g, inlier, n, count_inliers(n), 7);
+  exact = enumerated(n);
+  CHECK_NEAR(p, exact, 1e-12 * fmax(exact, 1e-300));
+  fmi_point_groups_free(&g);
+}
+
 /* Points of image `image` drawn from `distinct` values (so that they
  * repeat), the other image's all distinct. */
 static void one_image_repeats(fmi_rng *rng, size_t n, int image,
@@ -93,15 +107,8 @@ static void test_against_enumeration(void)
   for (n = 7; n <= N_MAX; n++)
     for (image = 1; image <= 2; image++)
       for (trial = 0; trial < 4; trial++) {
-        fmi_matches m = matches(n);
-        fmi_point_groups g;
-        double p, exact;
         one_image_repeats(&rng, n, image, 3 + (size_t)trial * 3);
-        CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
-        p = fmi_good_sample_probability(&g, inlier, n, count_inliers(n), 7);
-        exact = enumerated(n);
-        CHECK_NEAR(p, exact, 1e-12 * fmax(exact, 1e-300));
-        fmi_point_groups_free(&g);
+        check_share(n);
       }
 }
 
@@ -114,9 +121,6 @@ static void test_whole_repeats(void)
   fmi_rng_init(&rng, 6, 0);
   for (n = 7; n <= N_MAX; n++)
     for (trial = 0; trial < 4; trial++) {
-      fmi_matches m = matches(n);
-      fmi_point_groups g;
-      double p, exact;
       size_t i;
       for (i = 0; i < n; i++) {
         size_t v = (size_t)(fmi_rng_uniform(&rng) * (double)(4 + trial * 3));
@@ -126,11 +130,7 @@ static void test_whole_repeats(void)
         x2[2 * i + 1] = (double)v;
         inlier[i] = fmi_rng_uniform(&rng) < 0.8;
       }
-      CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
-      p = fmi_good_sample_probability(&g, inlier, n, count_inliers(n), 7);
-      exact = enumerated(n);
-      CHECK_NEAR(p, exact, 1e-12 * fmax(exact, 1e-300));
-      fmi_point_groups_free(&g);
+      check_share(n);
     }
 }
 

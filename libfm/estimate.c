@@ -35,77 +35,6 @@ static const int initial_methods[] = {FMI_METHOD_8POINT,
                                       FMI_METHOD_8POINT_FIXED,
                                       FMI_METHOD_RANK2};
 
-static int compare_rows4(const void *a, const void *b)
-{
-  const double *p = a, *q = b;
-  int k;
-  for (k = 0; k < 4; k++)
-    if (p[k] != q[k])
-      return p[k] < q[k] ? -1 : 1;
-  return 0;
-}
-
-static void swap_rows4(double *rows, size_t a, size_t b)
-{
-  double t[4];
-  memcpy(t, &rows[4 * a], sizeof t);
-  memcpy(&rows[4 * a], &rows[4 * b], sizeof t);
-  memcpy(&rows[4 * b], t, sizeof t);
-}
-
-/* Moves row root of the heap rows[0..n-1] down to its place. */
-static void sift_down(double *rows, size_t root, size_t n)
-{
-  for (;;) {
-    size_t child = 2 * root + 1;
-    if (child >= n)
-      return;
-    if (child + 1 < n &&
-        compare_rows4(&rows[4 * child], &rows[4 * (child + 1)]) < 0)
-      child++;
-    if (compare_rows4(&rows[4 * root], &rows[4 * child]) >= 0)
-      return;
-    swap_rows4(rows, root, child);
-    root = child;
-  }
-}
-
-/* Sorts the n rows of 4 in place by heapsort: qsort may take a second copy
- * of them (glibc's merge sort does), doubling the memory. */
-static void sort_rows4(double *rows, size_t n)
-{
-  size_t i;
-  for (i = n / 2; i-- > 0;)
-    sift_down(rows, i, n);
-  for (i = n; i-- > 1;) {
-    swap_rows4(rows, 0, i);
-    sift_down(rows, 0, i);
-  }
-}
-
-/* Number of distinct matches (exact duplicates counted once), or 0 when out
- * of memory. */
-static size_t count_distinct(size_t n, const double *x1, const double *x2)
-{
-  double *rows = n <= SIZE_MAX / (4 * sizeof *rows)
-                     ? malloc(4 * n * sizeof *rows) : NULL;
-  size_t i, distinct = 0;
-  if (!rows)
-    return 0;
-  for (i = 0; i < n; i++) {
-    rows[4 * i] = x1[2 * i];
-    rows[4 * i + 1] = x1[2 * i + 1];
-    rows[4 * i + 2] = x2[2 * i];
-    rows[4 * i + 3] = x2[2 * i + 1];
-  }
-  sort_rows4(rows, n);
-  for (i = 0; i < n; i++)
-    if (i == 0 || compare_rows4(&rows[4 * i], &rows[4 * (i - 1)]) != 0)
-      distinct++;
-  free(rows);
-  return distinct;
-}
-
 /* Coordinates beyond the range libfm computes with, and identical or
  * collinear points of one image (which make F undetermined), each to
  * within the rounding errors of the coordinates. */
@@ -182,7 +111,7 @@ static fm_status check_matches(fm_estimator *self, const fm_result *r,
  * subsamples), and by the linear ones to explain a rank deficiency. */
 static fm_status check_distinct(fm_estimator *self, const fm_result *r)
 {
-  size_t distinct = count_distinct(r->n, r->x1, r->x2);
+  size_t distinct = fmi_distinct_matches(r->n, r->x1, r->x2);
   if (distinct == 0) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;

@@ -812,6 +812,9 @@ long long fmi_samples_needed_sized(double inlier_ratio, double confidence,
 long long fmi_samples_needed_for(double good, double confidence,
                                  long long cap);
 fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m);
+/* The number of distinct matches of n (exact repeats counted once, -0 as
+ * 0), or 0 when out of memory or n is 0 (subsets.c). */
+size_t fmi_distinct_matches(size_t n, const double *x1, const double *x2);
 void fmi_point_groups_free(fmi_point_groups *g);
 /* The probability that a uniform subsample of `size` of the n matches
  * holds only inliers (inlier[i] != 0, `inliers` of them) and no point

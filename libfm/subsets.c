@@ -60,16 +60,18 @@ static uint64_t key_hash(const fmi_matches *m, int key, size_t i)
   return h;
 }
 
-/* The groups of matches with the same key: group ids into *group (NULL
- * when no key repeats), their number into *count. One pass over an
- * open-addressing table of at least 2 n slots (match index + 1; 0 empty);
- * n below 2^32 - 1 (beyond, the keys count as distinct). */
+/* The groups of matches with the same key: their number into *count and,
+ * when group is not NULL, their ids into *group (NULL when no key
+ * repeats). One pass over an open-addressing table of at least 2 n slots
+ * (match index + 1; 0 empty); n below 2^32 - 1 (beyond, the keys count as
+ * distinct). */
 static fm_status group_keys(const fmi_matches *m, int key, size_t **group,
                             size_t *count)
 {
-  size_t slots = 1, i, k = 0, *id = NULL;
+  size_t slots = 1, i, distinct = 0, *id = NULL;
   uint32_t *table;
-  *group = NULL;
+  if (group)
+    *group = NULL;
   *count = m->n;
   if (m->n >= UINT32_MAX)
     return FM_OK;
@@ -83,13 +85,14 @@ static fm_status group_keys(const fmi_matches *m, int key, size_t **group,
     for (; table[at] != 0; at = (at + 1) & (slots - 1))
       if (same_key(m, key, i, table[at] - 1))
         break;
-    if (table[at] == 0) { /* a new point */
+    if (table[at] == 0) { /* a new key */
       table[at] = (uint32_t)(i + 1);
       if (id)
-        id[i] = k++;
+        id[i] = distinct;
+      distinct++;
       continue;
     }
-    if (!id) { /* the first repeat: ids for the matches so far */
+    if (group && !id) { /* the first repeat: the keys so far were new */
       size_t j;
       id = malloc(m->n * sizeof *id);
       if (!id) {
@@ -98,14 +101,26 @@ static fm_status group_keys(const fmi_matches *m, int key, size_t **group,
       }
       for (j = 0; j < i; j++)
         id[j] = j;
-      k = i;
     }
-    id[i] = id[table[at] - 1];
+    if (id)
+      id[i] = id[table[at] - 1];
   }
   free(table);
-  *group = id;
-  *count = id ? k : m->n;
+  if (group)
+    *group = id;
+  *count = distinct;
   return FM_OK;
+}
+
+size_t fmi_distinct_matches(size_t n, const double *x1, const double *x2)
+{
+  fmi_matches m;
+  size_t count;
+  memset(&m, 0, sizeof m);
+  m.n = n;
+  m.x1 = x1;
+  m.x2 = x2;
+  return group_keys(&m, FMI_KEY_MATCH, NULL, &count) == FM_OK ? count : 0;
 }
 
 fm_status fmi_point_groups_init(fmi_point_groups *g, const fmi_matches *m)

@@ -226,6 +226,17 @@ static void test_distinct_inliers(void)
   fmi_point_groups_free(&g);
 }
 
+/* Distinct whole matches: a match repeated exactly counts once, -0 as 0,
+ * and a match sharing only one of its points is distinct. */
+static void test_distinct_matches(void)
+{
+  double a[10] = {1, 2, 1, 2, 0.0, 5, -0.0, 5, 1, 2};
+  double b[10] = {3, 4, 3, 4, 6, 7, 6, 7, 3, 9};
+  CHECK(fmi_distinct_matches(5, a, b) == 3);
+  CHECK(fmi_distinct_matches(1, a, b) == 1);
+  CHECK(fmi_distinct_matches(2, a, b) == 1);
+}
+
 int main(void)
 {
   test_against_enumeration();
@@ -234,5 +245,6 @@ int main(void)
   test_groups();
   test_samples_grow();
   test_distinct_inliers();
+  test_distinct_matches();
   return test_finish("test_subsets");
 }

@@ -350,7 +350,9 @@ static fm_status store_number(const fmi_option_def *def, fmi_option_value *v,
   case FM_OPTION_DOUBLE:
     range_of(def, &lo, &hi);
     if (value < lo || value > hi) {
-      c_format(text, sizeof text, "%g", value);
+      /* Enough digits that a value just beyond a bound does not print
+       * as the bound itself. */
+      c_format(text, sizeof text, "%.15g", value);
       fmi_message_set(msg, "option '%s' = %s is outside %s", def->name, text,
                       def->values_text);
       return FM_EINVAL;

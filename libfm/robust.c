@@ -237,6 +237,14 @@ fm_status fmi_search_outcome(fm_estimator *self, fm_result *r,
   r->samples = rep->drawn;
   r->degenerate_samples = rep->degenerate;
   fmi_set_stop_reason(r, rep->stop);
+  if (!(rep->best.score < HUGE_VAL) &&
+      rep->stop == FMI_STOP_MAX_ITERATIONS) {
+    fmi_message_set(self->message, "every one of the %lld subsamples drawn "
+                    "before max-iterations stopped the sampling was "
+                    "degenerate: too few to tell whether the matches "
+                    "determine %s", rep->drawn, model);
+    return FM_EDEGENERATE;
+  }
   if (!(rep->best.score < HUGE_VAL)) {
     fmi_message_set(self->message, "every one of the %lld subsamples was "
                     "degenerate: the matches do not determine %s",

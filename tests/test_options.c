@@ -56,6 +56,10 @@ static void setters_check_values(void)
   CHECK_STATUS(fm_estimator_get_double(e, "rank-tolerance", &d), FM_OK);
   CHECK(d == 1e-8);
   CHECK_STATUS(fm_estimator_set_double(e, "rank-tolerance", 0.5), FM_EINVAL);
+  /* Just beyond a bound: the message shows the value, not the bound. */
+  CHECK_STATUS(fm_estimator_set_double(e, "confidence", 0.9999994),
+               FM_EINVAL);
+  CHECK(strstr(fm_estimator_message(e), "= 0.9999994 is outside") != NULL);
   CHECK_STATUS(fm_estimator_set_double(e, "rank-tolerance", NAN), FM_EINVAL);
   CHECK_STATUS(fm_estimator_set_string(e, "rank-tolerance", "1e-9x"),
                FM_EINVAL);

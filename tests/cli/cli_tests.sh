@@ -254,6 +254,8 @@ degenerate)
   for method in lmeds ransac; do
     estimation_error "subsamples was degenerate: the matches do not determine F" --method "$method" plane.txt
   done
+  # Stopped by max-iterations before that can be told: the message says so.
+  estimation_error "drawn before max-iterations stopped the sampling was degenerate" --max-iterations 5 plane.txt
   "$fmsynth" --n 7 --seed 3 | grep -v '^#' > seven.txt
   cat seven.txt seven.txt > dup.txt
   estimation_error "only 7 of the 14 matches are distinct" --method 8point dup.txt

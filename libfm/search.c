@@ -1,10 +1,11 @@
 /* The sampling loop shared by the robust methods: subsamples from a
  * sampler, 1-3 hypotheses each from the 7-point kernel, scored over every
  * match. Subsamples are processed in batches whose boundaries depend only
- * on the subsample index; inside a batch the index range is split over
- * threads, and the best hypothesis, the stopping rule and the SPRT are
- * updated between batches only, so the result is the same bits for any
- * number of threads. */
+ * on the subsample index (the first batch in rounds of FMI_PILOT); inside
+ * a batch or round the index range is split over threads, and the best
+ * hypothesis and the SPRT are updated between rounds and batches only,
+ * the local optimisation and the stopping rule between batches only, so
+ * the result is the same bits for any number of threads. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>

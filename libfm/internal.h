@@ -752,8 +752,9 @@ typedef struct fmi_search_config {
   int adaptive;      /* stop at `confidence` from the best support */
   double confidence;
   int threads;
-  /* The matches' shared points, NULL when not known: the stopping rule
-   * then takes every subsample of inliers to be usable. */
+  /* The matches' shared points, NULL when no point repeats (or when not
+   * known): the stopping rule then takes every subsample of inliers to be
+   * usable. */
   fmi_point_groups *groups;
   /* Called after a batch of subsamples that changed the best hypothesis
    * (local optimisation); may replace it by a better one. */

@@ -781,7 +781,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   long long drawn = 0, degenerate = 0;
   unsigned char *best_mask = malloc(m->n);
   ransac_fit best;
-  fmi_point_groups groups;
+  fmi_point_groups groups, *shared;
   double narrow;
   fm_status status = best_mask ? fmi_point_groups_init(&groups, m) : FM_ENOMEM;
   fm_status first = FM_OK;
@@ -791,6 +791,9 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     fmi_message_set(self->message, "out of memory");
     return status;
   }
+  /* Without repeated points every subsample of inliers is usable and
+   * every inlier its own event: the searches and fits need no groups. */
+  shared = groups.group[0] || groups.group[1] ? &groups : NULL;
   best.loglik = -HUGE_VAL;
   for (k = 0; k < FMI_SEARCHES && status != FM_ENOMEM && budget > 0 &&
               tau > 0; k++) {
@@ -798,7 +801,7 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
     /* The band of a later search is one more parameter the data chose:
      * its fit must beat the earlier ones by the BIC charge for it. */
     double margin = k > 0 ? 0.5 * log((double)m->n) : 0;
-    status = search_and_fit(self, r, m, tau, margin, budget, &groups,
+    status = search_and_fit(self, r, m, tau, margin, budget, shared,
                             scratch, &best, best_mask, &sigma);
     drawn += r->samples;
     degenerate += r->degenerate_samples;

@@ -187,12 +187,17 @@ static int better(double score, long long sample, int solution,
 }
 
 /* h into the two best hypotheses *first and *second (score HUGE_VAL:
- * none yet). */
+ * none yet). A first that was locally optimised already (subsample
+ * `improved`, -1 for none) is dropped rather than demoted: the runner-up
+ * is a hypothesis that has not had its optimisation. */
 static void keep_two_best(const fmi_hypothesis *h, fmi_hypothesis *first,
-                          fmi_hypothesis *second)
+                          fmi_hypothesis *second, long long improved)
 {
+  if (!(h->score < HUGE_VAL))
+    return;
   if (better(h->score, h->sample, h->solution, first)) {
-    *second = *first;
+    if (first->score < HUGE_VAL && first->sample != improved)
+      *second = *first;
     *first = *h;
   } else if (better(h->score, h->sample, h->solution, second))
     *second = *h;
@@ -241,7 +246,7 @@ static void *run_worker(void *arg)
         h.support = support;
         h.sample = k;
         h.solution = s;
-        keep_two_best(&h, &w->best, &w->runner);
+        keep_two_best(&h, &w->best, &w->runner, -1);
       }
     }
   }
@@ -328,29 +333,13 @@ static fm_status run_batch(worker *workers, int threads, long long first,
   return FM_OK;
 }
 
-/* h into out's best and runner-up. A best that was locally optimised
- * already (subsample `improved`) is not demoted to runner-up: the
- * runner-up is a hypothesis that has not had its optimisation. */
-static void merge_hypothesis(const fmi_hypothesis *h, fmi_search_report *out,
-                             long long improved)
-{
-  if (!(h->score < HUGE_VAL))
-    return;
-  if (better(h->score, h->sample, h->solution, &out->best)) {
-    if (out->best.score < HUGE_VAL && out->best.sample != improved)
-      out->runner = out->best;
-    out->best = *h;
-  } else if (better(h->score, h->sample, h->solution, &out->runner))
-    out->runner = *h;
-}
-
 static void merge_batch(worker *workers, int threads, fmi_search_report *out,
                         fmi_score_tally *tally, long long improved)
 {
   int t;
   for (t = 0; t < threads; t++) {
-    merge_hypothesis(&workers[t].best, out, improved);
-    merge_hypothesis(&workers[t].runner, out, improved);
+    keep_two_best(&workers[t].best, &out->best, &out->runner, improved);
+    keep_two_best(&workers[t].runner, &out->best, &out->runner, improved);
     out->degenerate += workers[t].degenerate;
     tally->verified += workers[t].tally.verified;
     tally->consistent += workers[t].tally.consistent;

@@ -591,12 +591,16 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * lands in the band with probability at least `least`.
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
  * coordinates) whose band is set by its inliers (mask), count of them
- * independent (fmi_distinct_inliers), n > 7. scratch: n doubles. */
+ * independent (fmi_distinct_inliers), n > 7; the matches flagged in
+ * ignore (or NULL) are no trials (another candidate for an inlier's
+ * point, say, which lies by it and along its line whatever the geometry).
+ * scratch: n doubles. */
 #define FMI_CHANCE_BESIDE 5.0
 double fmi_log_false_alarms(size_t n, int sample, double solutions,
                             size_t count, size_t beside, double least);
 double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
-                              const unsigned char *mask, size_t count,
+                              const unsigned char *mask,
+                              const unsigned char *ignore, size_t count,
                               double *scratch);
 /* The scale of the images' content, pixels: 1 / T[0], the points' mean
  * distance to their centroid over sqrt(2) (the smaller image's). */
@@ -829,6 +833,21 @@ double fmi_good_sample_probability(fmi_point_groups *g,
  * puts them all on theirs); inliers when g is NULL. */
 size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
                             size_t n, size_t inliers);
+/* Of the flagged matches (mask), at most one per point: a point has one
+ * true match, so in each group of matches that share an image-1 or an
+ * image-2 point only the one of least residual r (the first listed on a
+ * tie, as among exact repeats) keeps its flag, nearest first. *count gets
+ * the flags left; nothing changes when g is NULL or no point repeats.
+ * FM_ENOMEM (mask unchanged) when out of memory. */
+fm_status fmi_one_match_per_point(fmi_point_groups *g, const double *r,
+                                  unsigned char *mask, size_t n,
+                                  size_t *count);
+/* Flags into sharer (n bytes) the matches not flagged in mask that share
+ * a point with one that is (another candidate for an inlier's point, or
+ * an inlier listed twice): none when g is NULL. FM_ENOMEM when out of
+ * memory. */
+fm_status fmi_point_sharers(fmi_point_groups *g, const unsigned char *mask,
+                            size_t n, unsigned char *sharer);
 /* Local optimisation (local_opt.c): the context the search's `improve`
  * callback fmi_local_optimisation gets. */
 typedef struct fmi_lo_context {
@@ -851,12 +870,16 @@ size_t fmi_lo_row_count(size_t n);
 /* The mixture fit of the Sampson distances r[0..n-1] under an F
  * (mixture.c): inliers half-normal with standard deviation sigma, outliers
  * uniform over the images' extent, by EM from sigma0 and inlier ratio
- * gamma0. mask (or NULL) gets the matches whose posterior of being
- * inliers is at least 1/2, *count their number, *loglik the mixture's log-likelihood.
- * Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the images' scale. */
+ * gamma0. Only the matches flagged in eligible (NULL: every match) may be
+ * inliers; the others are outliers by construction. mask (or NULL; it may
+ * be eligible itself) gets the matches whose posterior of being inliers
+ * is at least 1/2, *count their number, *loglik the mixture's
+ * log-likelihood. Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the
+ * images' scale. */
 double fmi_mixture_inliers(const fmi_matches *m, const double *r,
-                           double sigma0, double gamma0, unsigned char *mask,
-                           size_t *count, double *loglik);
+                           const unsigned char *eligible, double sigma0,
+                           double gamma0, unsigned char *mask, size_t *count,
+                           double *loglik);
 /* The Sampson distances (pixels) of every match under F. */
 void fmi_sampson_distances(const fmi_matches *m, const double F[9],
                            double *r);

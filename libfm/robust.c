@@ -269,7 +269,7 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
    * lower quartile of a half-normal is 0.3186 sigma), not from the median,
    * which beyond the breakdown point is an outlier's. */
   quartile = fmi_select(sorted, m->n, m->n / 4);
-  *noise = fmi_mixture_inliers(m, scratch,
+  *noise = fmi_mixture_inliers(m, scratch, NULL,
                            quartile > 0 ? quartile / 0.3186 : 1, 0.5, NULL,
                            &count, &loglik);
   /* Or eq. (29)'s sigma is a sizeable share of the images' extent: no
@@ -288,6 +288,7 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
  * its band is wider by 2. *on_plane (when not NULL) gets the number of
  * inliers on the dominant homography. */
 static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
+                                  fmi_point_groups *groups,
                                   const unsigned char *mask, double sigma,
                                   size_t *on_plane)
 {
@@ -295,6 +296,7 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
   double minor, *in = malloc(2 * m->n * sizeof *in);
   size_t i, count = 0, parallax, chance, outliers;
   size_t *pool = malloc(m->n * sizeof *pool);
+  unsigned char *sharer;
   uint64_t seed = (uint64_t)self->options[FMI_EST_SEED].integer;
   double H[9];
   int image;
@@ -323,7 +325,15 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
       return FM_EDEGENERATE;
     }
   }
-  free(in);
+  /* The inliers' points are copied no longer: the scratch holds which
+   * outliers share one with an inlier. */
+  sharer = (unsigned char *)in;
+  if (fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
+    free(in);
+    free(pool);
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
   for (i = 0, count = 0; i < m->n; i++)
     if (mask[i])
       pool[count++] = i;
@@ -333,9 +343,11 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
     *on_plane = count - parallax;
   /* Parallax that false matches also reach, aligned with some F of the
    * plane's family, is no evidence of depth: the inliers off the plane must
-   * outnumber what the outliers gather by chance. */
+   * outnumber what the outliers gather by chance. Those that share a point
+   * with an inlier are no chance matches: a matcher's other candidates
+   * for an inlier's point lie by it and along its line. */
   for (i = 0, outliers = 0; i < m->n; i++)
-    if (!mask[i])
+    if (!mask[i] && !sharer[i])
       pool[outliers++] = i;
   /* Chance can gather no more than all the outliers. */
   chance = parallax > outliers
@@ -344,6 +356,7 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
                                      FMI_NOISE_SIGMAS * sigma * sqrt(2.0),
                                      seed);
   free(pool);
+  free(in);
   if (parallax >= 2 && parallax > chance)
     return FM_OK;
   fmi_message_set(self->message, "the %zu inliers all fit one homography "
@@ -412,7 +425,7 @@ static fm_status lmeds(fm_estimator *self, fm_result *r, const fmi_matches *m,
   /* Eq. (29)'s sigma, from a high quantile of the inliers when there are
    * outliers, overstates their noise; the mixture's is the inliers' own
    * (on the Sampson distance). */
-  return check_determined(self, m, r->inliers, noise, NULL);
+  return check_determined(self, m, NULL, r->inliers, noise, NULL);
 }
 
 /* The marginal score of method ransac at threshold tau, and a local
@@ -512,20 +525,37 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   return status;
 }
 
-/* The inliers of F and their noise level by the mixture fit; FM_EDEGENERATE
- * when fewer than 8 remain. */
+/* The inliers of F and their noise level by the mixture fit, at most one
+ * match per point (groups, NULL when no point repeats): a point has one
+ * true match, so of a matcher's candidates for one point only the one
+ * nearest its epipolar lines may be an inlier, and a match listed twice
+ * counts once (fmi_one_match_per_point). No correspondence then weighs
+ * twice in the fits, their noise level, their likelihood or their
+ * uncertainty, and an F that puts many candidates of one point on their
+ * lines at once (an epipole on that point) gains nothing by it.
+ * FM_EDEGENERATE when fewer than 8 remain. */
 static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
-                              const double F[9], double *scratch,
-                              double gamma, double *sigma,
+                              fmi_point_groups *groups, const double F[9],
+                              double *scratch, double gamma, double *sigma,
                               unsigned char *mask, size_t *count,
                               double *loglik)
 {
+  size_t eligible;
   fmi_sampson_distances(m, F, scratch);
-  *sigma = fmi_mixture_inliers(m, scratch, *sigma, gamma, mask, count, loglik);
+  /* The nearest match of each point may be an inlier, the point's other
+   * candidates are outliers. */
+  memset(mask, 1, m->n);
+  if (fmi_one_match_per_point(groups, scratch, mask, m->n, &eligible) !=
+      FM_OK) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  *sigma = fmi_mixture_inliers(m, scratch, groups ? mask : NULL, *sigma,
+                               gamma, mask, count, loglik);
   if (*count >= 8)
     return FM_OK;
-  fmi_message_set(self->message, "only %zu matches agree with the best F: "
-                  "too few to determine F", *count);
+  fmi_message_set(self->message, "only %zu matches agree with the best F "
+                  "(one per point): too few to determine F", *count);
   return FM_EDEGENERATE;
 }
 
@@ -534,7 +564,8 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
  * the inliers settle. F, *sigma, the mask r->inliers and *loglik get the
  * result. */
 static fm_status linear_fit(fm_estimator *self, fm_result *r,
-                            const fmi_matches *m, const fmi_hypothesis *start,
+                            const fmi_matches *m, fmi_point_groups *groups,
+                            const fmi_hypothesis *start,
                             double sigma0, double *scratch, double F[9],
                             double *sigma, double *loglik)
 {
@@ -544,8 +575,9 @@ static fm_status linear_fit(fm_estimator *self, fm_result *r,
   memcpy(F, start->F, 9 * sizeof *F);
   *sigma = sigma0;
   for (round = 0; round < FMI_FINAL_ROUNDS && status == FM_OK; round++) {
-    status = mixture_step(self, m, F, scratch, (double)count / (double)m->n,
-                          sigma, r->inliers, &count, loglik);
+    status = mixture_step(self, m, groups, F, scratch,
+                          (double)count / (double)m->n, sigma, r->inliers,
+                          &count, loglik);
     if (status != FM_OK || count == previous)
       break;
     previous = count;
@@ -560,7 +592,8 @@ static fm_status linear_fit(fm_estimator *self, fm_result *r,
  * FMI_REFINED_ROUNDS: the minimiser moves F little by then); F, *sigma and
  * the mask updated. */
 static fm_status refined_fit(fm_estimator *self, fm_result *r,
-                             const fmi_matches *m, double *scratch,
+                             const fmi_matches *m, fmi_point_groups *groups,
+                             double *scratch,
                              double F[9], double *sigma, double *loglik)
 {
   int refine = (int)self->options[FMI_EST_REFINE].integer, round;
@@ -571,7 +604,7 @@ static fm_status refined_fit(fm_estimator *self, fm_result *r,
     previous = count;
     status = refine_inliers(self, r, m, r->inliers, count, refine, F);
     if (status == FM_OK)
-      status = mixture_step(self, m, F, scratch,
+      status = mixture_step(self, m, groups, F, scratch,
                             (double)count / (double)m->n, sigma, r->inliers,
                             &count, loglik);
     if (count == previous)
@@ -591,16 +624,24 @@ typedef struct ransac_fit {
 /* FM_OK when the fit's inliers are more than matches without a common
  * geometry would gather (random matches, say, which some F always fits
  * within their noise): fewer than one such F expected a contrario;
- * FM_EDEGENERATE with a message otherwise. Matches that share a point
- * count once (groups): an F whose epipole lies on a point matched many
- * times puts all those matches on their lines at once. */
+ * FM_EDEGENERATE with a message otherwise. The inliers hold one match a
+ * point (mixture_step), and the other candidates for an inlier's point
+ * (groups) are no chance trials: they lie by it, along its line, whatever
+ * the geometry. scratch: 2 n doubles. */
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
                                fmi_point_groups *groups, const double F[9],
                                const unsigned char *mask, size_t count,
                                double *scratch)
 {
-  double lfa = fmi_log_false_alarms_F(
-      m, F, mask, fmi_distinct_inliers(groups, mask, m->n, count), scratch);
+  unsigned char *sharer = (unsigned char *)(scratch + m->n);
+  double lfa;
+  if (fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
+    fmi_message_set(self->message, "out of memory");
+    return FM_ENOMEM;
+  }
+  lfa = fmi_log_false_alarms_F(m, F, mask, groups ? sharer : NULL,
+                               fmi_distinct_inliers(groups, mask, m->n, count),
+                               scratch);
   if (lfa < 0)
     return FM_OK;
   fmi_message_set(self->message, "the %zu inliers of the best F are no more "
@@ -624,7 +665,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  double *sigma)
 {
   ransac_fit fit;
-  fm_status status = linear_fit(self, r, m, start, tau / 2, scratch, fit.F,
+  fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch, fit.F,
                                 &fit.sigma, &fit.loglik);
   /* The same inliers as the best fit's: their refinement is that fit. */
   if (status == FM_OK && best->loglik > -HUGE_VAL &&
@@ -633,7 +674,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
     return FM_OK;
   }
   if (status == FM_OK)
-    status = refined_fit(self, r, m, scratch, fit.F, &fit.sigma, &fit.loglik);
+    status = refined_fit(self, r, m, groups, scratch, fit.F, &fit.sigma,
+                         &fit.loglik);
   if (status != FM_OK)
     return status;
   fit.refine = r->refine;
@@ -645,7 +687,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   status = beyond_chance(self, m, groups, fit.F, r->inliers, fit.inliers,
                          scratch);
   if (status == FM_OK)
-    status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
+    status = check_determined(self, m, groups, r->inliers, fit.sigma,
+                              &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;

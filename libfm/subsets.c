@@ -238,3 +238,98 @@ size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
   }
   return least;
 }
+
+/* A flagged match and its residual, ordered by residual then index. */
+typedef struct ranked_match {
+  double residual;
+  size_t index;
+} ranked_match;
+
+static int by_residual(const void *a, const void *b)
+{
+  const ranked_match *x = a, *y = b;
+  /* A NaN residual ranks last, so that the order stays total. */
+  int x_nan = x->residual != x->residual, y_nan = y->residual != y->residual;
+  if (x_nan != y_nan)
+    return x_nan - y_nan;
+  if (!x_nan && x->residual != y->residual)
+    return x->residual < y->residual ? -1 : 1;
+  return x->index < y->index ? -1 : (x->index > y->index);
+}
+
+fm_status fmi_one_match_per_point(fmi_point_groups *g, const double *r,
+                                  unsigned char *mask, size_t n,
+                                  size_t *count)
+{
+  ranked_match *ranked;
+  unsigned char *taken[2];
+  size_t i, k = 0, kept = 0;
+  int key;
+  if (!g || !(g->group[FMI_KEY_IMAGE1] || g->group[FMI_KEY_IMAGE2]))
+    return FM_OK;
+  for (i = 0; i < n; i++)
+    k += mask[i] != 0;
+  ranked = malloc((k ? k : 1) * sizeof *ranked);
+  taken[0] = calloc(g->count[FMI_KEY_IMAGE1] + 1, 1);
+  taken[1] = calloc(g->count[FMI_KEY_IMAGE2] + 1, 1);
+  if (!ranked || !taken[0] || !taken[1]) {
+    free(ranked);
+    free(taken[0]);
+    free(taken[1]);
+    return FM_ENOMEM;
+  }
+  for (i = 0, k = 0; i < n; i++)
+    if (mask[i]) {
+      ranked[k].residual = r[i];
+      ranked[k++].index = i;
+    }
+  qsort(ranked, k, sizeof *ranked, by_residual);
+  /* Greedily, nearest first: a match keeps its flag when neither of its
+   * points went to a nearer one. */
+  for (i = 0; i < k; i++) {
+    size_t j = ranked[i].index, id[2];
+    for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+      id[key] = g->group[key] ? g->group[key][j] : j;
+    if ((g->group[FMI_KEY_IMAGE1] && taken[0][id[0]]) ||
+        (g->group[FMI_KEY_IMAGE2] && taken[1][id[1]])) {
+      mask[j] = 0;
+      continue;
+    }
+    for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+      if (g->group[key])
+        taken[key][id[key]] = 1;
+    kept++;
+  }
+  *count = kept;
+  free(ranked);
+  free(taken[0]);
+  free(taken[1]);
+  return FM_OK;
+}
+
+fm_status fmi_point_sharers(fmi_point_groups *g, const unsigned char *mask,
+                            size_t n, unsigned char *sharer)
+{
+  unsigned char *used[2] = {NULL, NULL};
+  size_t i;
+  int key;
+  memset(sharer, 0, n);
+  if (!g)
+    return FM_OK;
+  for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+    if (g->group[key] && !(used[key] = calloc(g->count[key] + 1, 1))) {
+      free(used[0]);
+      return FM_ENOMEM;
+    }
+  for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+    for (i = 0; used[key] && i < n; i++)
+      if (mask[i])
+        used[key][g->group[key][i]] = 1;
+  for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+    for (i = 0; used[key] && i < n; i++)
+      if (!mask[i] && used[key][g->group[key][i]])
+        sharer[i] = 1;
+  free(used[0]);
+  free(used[1]);
+  return FM_OK;
+}

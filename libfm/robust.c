@@ -540,18 +540,13 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               unsigned char *mask, size_t *count,
                               double *loglik)
 {
-  size_t eligible;
   fmi_sampson_distances(m, F, scratch);
-  /* The nearest match of each point may be an inlier, the point's other
-   * candidates are outliers. */
-  memset(mask, 1, m->n);
-  if (fmi_one_match_per_point(groups, scratch, mask, m->n, &eligible) !=
-      FM_OK) {
+  *sigma = fmi_mixture_inliers(m, scratch, NULL, *sigma, gamma, mask, count,
+                               loglik);
+  if (fmi_one_match_per_point(groups, scratch, mask, m->n, count) != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  *sigma = fmi_mixture_inliers(m, scratch, groups ? mask : NULL, *sigma,
-                               gamma, mask, count, loglik);
   if (*count >= 8)
     return FM_OK;
   fmi_message_set(self->message, "only %zu matches agree with the best F "

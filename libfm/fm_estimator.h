@@ -258,7 +258,11 @@ FM_API double fm_result_cost(const fm_result *self);
 
 /* The robust methods ("lmeds", "m-estimator", "ransac"); the others count
  * every match as an inlier of weight 1.
- * - inliers: n flags (1 = inlier) of the final F, in input order;
+ * - inliers: n flags (1 = inlier) of the final F, in input order; for
+ *   ransac at most one match per point (a point has one true match: of
+ *   the matches that share a point in either image, or of a match listed
+ *   more than once, only the one nearest its epipolar lines, the first
+ *   listed on a tie, is an inlier);
  * - weights: n weights of the final F (0 or 1 for lmeds and ransac, w(r /
  *   sigma) of option "weight" for m-estimator);
  * - sigma: the noise level of the inliers, pixels: the robust standard

@@ -591,7 +591,7 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * lands in the band with probability at least `least`.
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
  * coordinates) whose band is set by its inliers (mask), count of them
- * independent (fmi_distinct_inliers), n > 7; the matches flagged in
+ * independent events (one match a point), n > 7; the matches flagged in
  * ignore (or NULL) are no trials (another candidate for an inlier's
  * point, say, which lies by it and along its line whatever the geometry).
  * scratch: n doubles. */
@@ -827,12 +827,6 @@ void fmi_point_groups_free(fmi_point_groups *g);
 double fmi_good_sample_probability(fmi_point_groups *g,
                                    const unsigned char *inlier, size_t n,
                                    size_t inliers, int size);
-/* The inliers (inlier[i] != 0, `inliers` of them) as independent events:
- * the fewer of their distinct points in image 1 and in image 2 (matches
- * of one point land near their lines together: an epipole on that point
- * puts them all on theirs); inliers when g is NULL. */
-size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
-                            size_t n, size_t inliers);
 /* Of the flagged matches (mask), at most one per point: a point has one
  * true match, so in each group of matches that share an image-1 or an
  * image-2 point only the one of least residual r (the first listed on a
@@ -870,16 +864,12 @@ size_t fmi_lo_row_count(size_t n);
 /* The mixture fit of the Sampson distances r[0..n-1] under an F
  * (mixture.c): inliers half-normal with standard deviation sigma, outliers
  * uniform over the images' extent, by EM from sigma0 and inlier ratio
- * gamma0. Only the matches flagged in eligible (NULL: every match) may be
- * inliers; the others are outliers by construction. mask (or NULL; it may
- * be eligible itself) gets the matches whose posterior of being inliers
- * is at least 1/2, *count their number, *loglik the mixture's
- * log-likelihood. Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the
- * images' scale. */
+ * gamma0. mask (or NULL) gets the matches whose posterior of being
+ * inliers is at least 1/2, *count their number, *loglik the mixture's log-likelihood.
+ * Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the images' scale. */
 double fmi_mixture_inliers(const fmi_matches *m, const double *r,
-                           const unsigned char *eligible, double sigma0,
-                           double gamma0, unsigned char *mask, size_t *count,
-                           double *loglik);
+                           double sigma0, double gamma0, unsigned char *mask,
+                           size_t *count, double *loglik);
 /* The Sampson distances (pixels) of every match under F. */
 void fmi_sampson_distances(const fmi_matches *m, const double F[9],
                            double *r);

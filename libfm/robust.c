@@ -269,7 +269,7 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
    * lower quartile of a half-normal is 0.3186 sigma), not from the median,
    * which beyond the breakdown point is an outlier's. */
   quartile = fmi_select(sorted, m->n, m->n / 4);
-  *noise = fmi_mixture_inliers(m, scratch, NULL,
+  *noise = fmi_mixture_inliers(m, scratch,
                            quartile > 0 ? quartile / 0.3186 : 1, 0.5, NULL,
                            &count, &loglik);
   /* Or eq. (29)'s sigma is a sizeable share of the images' extent: no
@@ -525,15 +525,17 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   return status;
 }
 
-/* The inliers of F and their noise level by the mixture fit, at most one
- * match per point (groups, NULL when no point repeats): a point has one
- * true match, so of a matcher's candidates for one point only the one
- * nearest its epipolar lines may be an inlier, and a match listed twice
- * counts once (fmi_one_match_per_point). No correspondence then weighs
- * twice in the fits, their noise level, their likelihood or their
- * uncertainty, and an F that puts many candidates of one point on their
- * lines at once (an epipole on that point) gains nothing by it.
- * FM_EDEGENERATE when fewer than 8 remain. */
+/* The inliers of F and their noise level by the mixture fit, then at most
+ * one inlier per point (groups, NULL when no point repeats): a point has
+ * one true match, so of a matcher's candidates for one point only the one
+ * nearest its epipolar lines stays, and of a match listed twice one
+ * (fmi_one_match_per_point). No correspondence then weighs twice in the
+ * fits or their uncertainty. The mixture itself, and with it the noise
+ * level and the likelihood by which fits compare, still weighs every
+ * match: other candidates for a point that land on its line under F are
+ * evidence for F too (without them a dominant plane, whose points may be
+ * less noisy than the rest, can outscore the scene's F). FM_EDEGENERATE
+ * when fewer than 8 remain. */
 static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               fmi_point_groups *groups, const double F[9],
                               double *scratch, double gamma, double *sigma,
@@ -541,8 +543,7 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               double *loglik)
 {
   fmi_sampson_distances(m, F, scratch);
-  *sigma = fmi_mixture_inliers(m, scratch, NULL, *sigma, gamma, mask, count,
-                               loglik);
+  *sigma = fmi_mixture_inliers(m, scratch, *sigma, gamma, mask, count, loglik);
   if (fmi_one_match_per_point(groups, scratch, mask, m->n, count) != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
@@ -634,8 +635,7 @@ static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  lfa = fmi_log_false_alarms_F(m, F, mask, groups ? sharer : NULL,
-                               fmi_distinct_inliers(groups, mask, m->n, count),
+  lfa = fmi_log_false_alarms_F(m, F, mask, groups ? sharer : NULL, count,
                                scratch);
   if (lfa < 0)
     return FM_OK;
@@ -660,8 +660,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  double *sigma)
 {
   ransac_fit fit;
-  fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch, fit.F,
-                                &fit.sigma, &fit.loglik);
+  fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch,
+                                fit.F, &fit.sigma, &fit.loglik);
   /* The same inliers as the best fit's: their refinement is that fit. */
   if (status == FM_OK && best->loglik > -HUGE_VAL &&
       memcmp(r->inliers, best_mask, m->n) == 0) {

@@ -219,26 +219,6 @@ double fmi_good_sample_probability(fmi_point_groups *g,
   return p;
 }
 
-size_t fmi_distinct_inliers(fmi_point_groups *g, const unsigned char *inlier,
-                            size_t n, size_t inliers)
-{
-  size_t least = inliers, i, k, seen;
-  int key;
-  for (key = FMI_KEY_IMAGE1; g && key <= FMI_KEY_IMAGE2; key++) {
-    const size_t *group = g->group[key];
-    if (!group)
-      continue;
-    memset(g->members, 0, g->count[key] * sizeof *g->members);
-    for (i = 0; i < n; i++)
-      if (inlier[i])
-        g->members[group[i]] = 1;
-    for (k = 0, seen = 0; k < g->count[key]; k++)
-      seen += g->members[k];
-    least = seen < least ? seen : least;
-  }
-  return least;
-}
-
 /* A flagged match and its residual, ordered by residual then index. */
 typedef struct ranked_match {
   double residual;

@@ -1,6 +1,7 @@
 /* The robust methods: the sampling kernel against method 7point, the
  * bucketed sampler, recovery of F among outliers, thread-count
  * independence, a dominant plane, and the outputs. */
+#include <math.h>
 #include <string.h>
 
 #include "internal.h"
@@ -522,6 +523,96 @@ static void test_few_clean_matches(void)
   }
 }
 
+/* Appends to s, for each of its first `count` matches, another candidate
+ * for its image-2 point: an image-1 point `offset` pixels away in a
+ * random direction, as a feature matcher proposes for a point it cannot
+ * tell apart from its neighbours. */
+static void add_candidates(scene *s, size_t count, double offset,
+                           uint64_t seed)
+{
+  fmi_rng rng;
+  size_t i;
+  fmi_rng_init(&rng, seed, 0);
+  for (i = 0; i < count; i++) {
+    double angle = 6.283185307179586 * fmi_rng_uniform(&rng);
+    size_t k = s->n++;
+    s->x1[2 * k] = s->x1[2 * i] + offset * cos(angle);
+    s->x1[2 * k + 1] = s->x1[2 * i + 1] + offset * sin(angle);
+    memcpy(&s->x2[2 * k], &s->x2[2 * i], 2 * sizeof *s->x2);
+    s->inlier[k] = 0;
+  }
+}
+
+/* Appends copies of the first `count` matches. */
+static void add_copies(scene *s, size_t count)
+{
+  size_t i;
+  for (i = 0; i < count; i++, s->n++) {
+    memcpy(&s->x1[2 * s->n], &s->x1[2 * i], 2 * sizeof *s->x1);
+    memcpy(&s->x2[2 * s->n], &s->x2[2 * i], 2 * sizeof *s->x2);
+    s->inlier[s->n] = s->inlier[i];
+  }
+}
+
+static int share_a_point(const scene *s, size_t a, size_t b)
+{
+  return (s->x1[2 * a] == s->x1[2 * b] && s->x1[2 * a + 1] == s->x1[2 * b + 1]) ||
+         (s->x2[2 * a] == s->x2[2 * b] && s->x2[2 * a + 1] == s->x2[2 * b + 1]);
+}
+
+/* A point has one true match: of the candidates a matcher gives for one
+ * point, and of a match listed twice, ransac's inliers hold one, and F is
+ * as accurate as from the true matches alone. */
+static void test_one_match_per_point(void)
+{
+  static unsigned char mask[2000];
+  fm_result *r = NULL;
+  double F[9], reference;
+  size_t i, j, original = 120, flagged = 0;
+  CHECK(make_scene(&noisy, SCENE_GENERAL, original, 0.5, 0.2, 11));
+  CHECK(make_scene(&clean, SCENE_GENERAL, original, 0, 0, 11));
+  reference = inlier_fit_error(&noisy, &clean);
+  add_candidates(&noisy, 40, 4, 12);
+  add_copies(&noisy, 20);
+  CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
+  if (!r)
+    return;
+  fm_result_get_F(r, F);
+  fm_result_get_inliers(r, mask);
+  for (i = 0; i < noisy.n; i++) {
+    flagged += mask[i];
+    for (j = i + 1; j < noisy.n; j++)
+      if (mask[i] && mask[j] && share_a_point(&noisy, i, j)) {
+        fprintf(stderr, "matches %zu and %zu share a point, both inliers\n",
+                i, j);
+        CHECK(0);
+      }
+  }
+  CHECK(flagged == fm_result_inlier_count(r));
+  /* Every true match but a few of the noise's tail, once. */
+  CHECK(flagged >= 90 && flagged <= 96);
+  CHECK(truth_error(F, &clean) <= 1.5 * reference);
+  fm_result_free(r);
+}
+
+/* Few true matches and as many other candidates for their points: those
+ * lie by the true ones whatever the geometry, and are no evidence that
+ * chance gathers the inliers. 12 and 16 clean matches, each with one
+ * other candidate 2 px away, give F and their own matches as inliers. */
+static void test_few_matches_with_candidates(void)
+{
+  size_t n;
+  for (n = 12; n <= 16; n += 4) {
+    fm_result *r = NULL;
+    CHECK(make_scene(&noisy, SCENE_GENERAL, n, 0.3, 0, 13));
+    add_candidates(&noisy, n, 2, 14);
+    CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
+    if (r)
+      CHECK(fm_result_inlier_count(r) == n);
+    fm_result_free(r);
+  }
+}
+
 /* Matches without any common geometry: some F always fits a few of them
  * within their noise, and ransac must not report it. 5 random sets of
  * each size, every one refused; and the same test keeps a scene with 80 %
@@ -677,6 +768,8 @@ int main(void)
   test_undetermined();
   test_no_geometry();
   test_few_clean_matches();
+  test_one_match_per_point();
+  test_few_matches_with_candidates();
   test_threshold_insensitive();
   test_threshold_beyond_cap();
   test_sorted();

@@ -206,26 +206,6 @@ static void test_samples_grow(void)
   fmi_point_groups_free(&g);
 }
 
-/* Inliers as independent events: the fewer distinct points of the two
- * images. */
-static void test_distinct_inliers(void)
-{
-  fmi_matches m = matches(6);
-  fmi_point_groups g;
-  size_t i;
-  for (i = 0; i < 6; i++) {
-    x1[2 * i] = (double)(i / 3); /* two points, three matches each */
-    x1[2 * i + 1] = 0;
-    x2[2 * i] = (double)i;
-    x2[2 * i + 1] = 0;
-    inlier[i] = i != 5;
-  }
-  CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
-  CHECK(fmi_distinct_inliers(&g, inlier, 6, 5) == 2);
-  CHECK(fmi_distinct_inliers(NULL, inlier, 6, 5) == 5);
-  fmi_point_groups_free(&g);
-}
-
 /* Distinct whole matches: a match repeated exactly counts once, -0 as 0,
  * and a match sharing only one of its points is distinct. */
 static void test_distinct_matches(void)
@@ -237,6 +217,46 @@ static void test_distinct_matches(void)
   CHECK(fmi_distinct_matches(2, a, b) == 1);
 }
 
+/* One match per point, nearest first: a point whose nearest candidate
+ * lost its other point to a nearer match still keeps its next one; of a
+ * match listed twice the first stays; a NaN residual ranks last. Then
+ * the matches that share a point with an inlier. */
+static void test_one_match_per_point(void)
+{
+  /* A0 and A1 share image 2's point, A1 and B image 1's; C twice; D on
+   * its own with a NaN residual; E shares C's image-1 point, unflagged. */
+  double a[14] = {0, 0, 1, 0, 1, 0, 7, 7, 7, 7, 9, 9, 7, 7};
+  double b[14] = {0, 0, 0, 0, 5, 5, 8, 8, 8, 8, 3, 3, 6, 6};
+  double r[7] = {0.5, 0.2, 0.1, 0.3, 0.3, 0, 0.05};
+  unsigned char mask[7] = {1, 1, 1, 1, 1, 1, 0}, sharer[7];
+  unsigned char kept[7] = {1, 0, 1, 1, 0, 1, 0};
+  unsigned char sharers[7] = {0, 1, 0, 0, 1, 0, 1};
+  fmi_matches m = matches(7);
+  fmi_point_groups g;
+  size_t count = 99, i;
+  r[5] = NAN;
+  memcpy(x1, a, sizeof a);
+  memcpy(x2, b, sizeof b);
+  CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
+  CHECK_STATUS(fmi_one_match_per_point(&g, r, mask, 7, &count), FM_OK);
+  CHECK(count == 4);
+  CHECK(memcmp(mask, kept, sizeof kept) == 0);
+  CHECK_STATUS(fmi_point_sharers(&g, mask, 7, sharer), FM_OK);
+  CHECK(memcmp(sharer, sharers, sizeof sharers) == 0);
+  for (i = 0; i < 7; i++)
+    if (mask[i] != kept[i] || sharer[i] != sharers[i])
+      fprintf(stderr, "match %zu: kept %d (expected %d), sharer %d (%d)\n",
+              i, mask[i], kept[i], sharer[i], sharers[i]);
+  fmi_point_groups_free(&g);
+  /* Without groups (no point repeats) nothing changes. */
+  memset(mask, 1, sizeof mask);
+  count = 99;
+  CHECK_STATUS(fmi_one_match_per_point(NULL, r, mask, 7, &count), FM_OK);
+  CHECK(count == 99 && mask[1] == 1 && mask[4] == 1);
+  CHECK_STATUS(fmi_point_sharers(NULL, mask, 7, sharer), FM_OK);
+  CHECK(sharer[1] == 0 && sharer[6] == 0);
+}
+
 int main(void)
 {
   test_against_enumeration();
@@ -244,7 +264,7 @@ int main(void)
   test_distinct_points();
   test_groups();
   test_samples_grow();
-  test_distinct_inliers();
   test_distinct_matches();
+  test_one_match_per_point();
   return test_finish("test_subsets");
 }

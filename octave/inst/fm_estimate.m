@@ -25,7 +25,9 @@
 %
 %   inliers is an n-by-1 logical, as the second output of MATLAB's
 %   estimateFundamentalMatrix: true for the matches the final F counts as
-%   inliers (all of them for the non-robust methods). info holds exactly
+%   inliers (all of them for the non-robust methods; for ransac at most one
+%   match per point: of the matches sharing a point in either image, or a
+%   match listed twice, the one nearest its epipolar lines). info holds exactly
 %   the fields `fmatrix --json` prints, with the same names (JSON's null is
 %   [] here, its non-finite numbers NaN; arrays are columns): version,
 %   convention ('x2^T F x1 = 0'), method, normalization, seed, n, F,

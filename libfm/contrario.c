@@ -86,27 +86,21 @@ double fmi_log_false_alarms_F(const fmi_matches *m, const double F[9],
                               double *scratch)
 {
   double band = 0, extent = image2_extent(m);
-  size_t i, beside = 0, n = m->n;
+  size_t i, beside = 0;
   fmi_sampson_distances(m, F, scratch);
   for (i = 0; i < m->n; i++)
     if (mask[i])
       band = fmax(band, scratch[i]);
-  for (i = 0; i < m->n; i++) {
-    if (ignore && ignore[i]) {
-      n--;
-      continue;
-    }
-    beside += scratch[i] > band && scratch[i] <= FMI_CHANCE_BESIDE * band;
-  }
-  if (n <= FMI_SAMPLE_SIZE || count > n)
-    return 0; /* no trial beside the sample: one false alarm expected */
+  for (i = 0; i < m->n; i++)
+    beside += (!ignore || !ignore[i]) && scratch[i] > band &&
+              scratch[i] <= FMI_CHANCE_BESIDE * band;
   /* Distances up to b from a line make a strip 2 b wide: a match spread
    * evenly over image 2 lands in it at least as often as 2 b over the
    * larger side of the points' box. Up to three solutions a subsample.
    * The band is not given but the largest inlier distance, one of the
    * n - 7 that the matches outside the sample could set: each choice is
    * one more test (Moisan and Stival's factor n - 7). */
-  return log((double)(n - FMI_SAMPLE_SIZE)) +
-         fmi_log_false_alarms(n, FMI_SAMPLE_SIZE, 3, count, beside,
+  return log((double)(m->n - FMI_SAMPLE_SIZE)) +
+         fmi_log_false_alarms(m->n, FMI_SAMPLE_SIZE, 3, count, beside,
                               extent > 0 ? 2 * band / extent : 1);
 }

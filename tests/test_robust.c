@@ -645,6 +645,42 @@ static void test_no_geometry(void)
   fm_estimator_free(e);
 }
 
+/* The same when the matcher gave several candidates for each point of
+ * image 2: that one of them falls near its line is no more evidence of
+ * a geometry. 10 random sets of 20 and 60 points with 3 candidates each,
+ * spread 3 px about one position or over the whole image. */
+static void test_no_geometry_with_candidates(void)
+{
+  static const size_t sizes[] = {20, 60};
+  fm_estimator *e = fm_estimator_new();
+  size_t s, i;
+  int set;
+  for (s = 0; s < sizeof sizes / sizeof *sizes; s++)
+    for (set = 0; set < 10; set++) {
+      fm_result *r = NULL;
+      double spread = set % 2 ? 3 : 600;
+      fmi_rng rng;
+      fmi_rng_init(&rng, 200 + (uint64_t)set, sizes[s]);
+      noisy.n = 3 * sizes[s];
+      for (i = 0; i < sizes[s]; i++) {
+        double cx = 640 * fmi_rng_uniform(&rng), cy = 480 * fmi_rng_uniform(&rng);
+        double ux = 640 * fmi_rng_uniform(&rng), uy = 480 * fmi_rng_uniform(&rng);
+        int k;
+        for (k = 0; k < 3; k++) {
+          size_t j = 3 * i + (size_t)k;
+          noisy.x1[2 * j] = cx + spread * (fmi_rng_uniform(&rng) - 0.5);
+          noisy.x1[2 * j + 1] = cy + spread * (fmi_rng_uniform(&rng) - 0.5);
+          noisy.x2[2 * j] = ux;
+          noisy.x2[2 * j + 1] = uy;
+        }
+      }
+      CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r),
+                   FM_EDEGENERATE);
+      fm_result_free(r);
+    }
+  fm_estimator_free(e);
+}
+
 /* The threshold guides the search only: from well below the noise to well
  * above it, ransac finds F to noise level (the 8-point fitted to the true
  * inliers is the yardstick). */
@@ -767,6 +803,7 @@ int main(void)
   test_plane_found_last();
   test_undetermined();
   test_no_geometry();
+  test_no_geometry_with_candidates();
   test_few_clean_matches();
   test_one_match_per_point();
   test_few_matches_with_candidates();

@@ -43,10 +43,28 @@ static int read_points(const char *path, double *x1, double *x2)
   return read_points_max(path, x1, x2, MAX_POINTS);
 }
 
+static int same_point(const double *x, int i, int j)
+{
+  return x[2 * i] == x[2 * j] && x[2 * i + 1] == x[2 * j + 1];
+}
+
+/* 1 when no two matches flagged in mask share a point in either image. */
+static int one_match_per_point(int n, const double *x1, const double *x2,
+                               const unsigned char *mask)
+{
+  int i, j;
+  for (i = 0; i < n; i++)
+    for (j = i + 1; mask[i] && j < n; j++)
+      if (mask[j] && (same_point(x1, i, j) || same_point(x2, i, j)))
+        return 0;
+  return 1;
+}
+
 /* The runs of the default method on the tentative matches of pair, at
  * thresholds 0.5, 1, 2 and 3 px and seeds 0 .. seeds - 1, whose F misses
  * the verified points by more than limit px (mean symmetric distance);
- * -1 when the files cannot be read. */
+ * -1 when the files cannot be read. Every run's inliers must hold one
+ * match per point (these matches are tentative: several per point). */
 static int runs_above(const char *dir, const char *pair, int seeds,
                       double limit)
 {
@@ -55,6 +73,7 @@ static int runs_above(const char *dir, const char *pair, int seeds,
   double *x1 = malloc(4 * MAX_MATCHES * sizeof *x1), *x2 = x1 + MAX_MATCHES;
   double *g1 = x1 + 2 * MAX_MATCHES, *g2 = g1 + 2 * MAX_POINTS, F[9];
   double *d = malloc(MAX_POINTS * sizeof *d);
+  static unsigned char mask[MAX_MATCHES / 2];
   int n, ng, k, seed, i, above = 0;
   CHECK(x1 != NULL && d != NULL && 4 * MAX_POINTS <= 2 * MAX_MATCHES);
   if (!x1 || !d) {
@@ -77,6 +96,8 @@ static int runs_above(const char *dir, const char *pair, int seeds,
       fm_estimator_set_int(e, "seed", seed);
       CHECK_STATUS(fm_estimate(e, (size_t)n, x1, x2, &r), FM_OK);
       fm_result_get_F(r, F);
+      CHECK_STATUS(fm_result_get_inliers(r, mask), FM_OK);
+      CHECK(one_match_per_point(n, x1, x2, mask));
       CHECK_STATUS(fm_distances(F, FM_DISTANCE_SYMMETRIC, (size_t)ng, g1, g2,
                                 d), FM_OK);
       for (i = 0; i < ng; i++)
@@ -104,8 +125,10 @@ static void box_at_every_threshold(const char *dir)
 /* plant: 30 matches, half of them sharing a point with another (tentative
  * matches), and 7-point samples of its inliers far from their F: the
  * search must count only the samples that can succeed and give the
- * runner-up of a batch its chance. Of 40 runs, fewer than a quarter may
- * miss (the stopping rule that took every sample as usable lost 18). */
+ * runner-up of a batch its chance, and the a-contrario test must not take
+ * the other candidates for the inliers' points for chance matches. Of 40
+ * runs, fewer than a quarter may miss (the stopping rule that took every
+ * sample as usable lost 18). */
 static void plant_at_every_threshold(const char *dir)
 {
   int above = runs_above(dir, "plant", 10, 5.0);

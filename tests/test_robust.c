@@ -554,10 +554,14 @@ static void add_copies(scene *s, size_t count)
   }
 }
 
+static int same_point(const double *x, size_t a, size_t b)
+{
+  return x[2 * a] == x[2 * b] && x[2 * a + 1] == x[2 * b + 1];
+}
+
 static int share_a_point(const scene *s, size_t a, size_t b)
 {
-  return (s->x1[2 * a] == s->x1[2 * b] && s->x1[2 * a + 1] == s->x1[2 * b + 1]) ||
-         (s->x2[2 * a] == s->x2[2 * b] && s->x2[2 * a + 1] == s->x2[2 * b + 1]);
+  return same_point(s->x1, a, b) || same_point(s->x2, a, b);
 }
 
 /* A point has one true match: of the candidates a matcher gives for one
@@ -663,8 +667,10 @@ static void test_no_geometry_with_candidates(void)
       fmi_rng_init(&rng, 200 + (uint64_t)set, sizes[s]);
       noisy.n = 3 * sizes[s];
       for (i = 0; i < sizes[s]; i++) {
-        double cx = 640 * fmi_rng_uniform(&rng), cy = 480 * fmi_rng_uniform(&rng);
-        double ux = 640 * fmi_rng_uniform(&rng), uy = 480 * fmi_rng_uniform(&rng);
+        double cx = 640 * fmi_rng_uniform(&rng);
+        double cy = 480 * fmi_rng_uniform(&rng);
+        double ux = 640 * fmi_rng_uniform(&rng);
+        double uy = 480 * fmi_rng_uniform(&rng);
         int k;
         for (k = 0; k < 3; k++) {
           size_t j = 3 * i + (size_t)k;

@@ -591,7 +591,7 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * lands in the band with probability at least `least`.
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
  * coordinates) whose band is set by its inliers (mask), count of them
- * independent events (one match a point), n > 7. The density beside the
+ * independent events (fmi_independent_inliers), n > 7. The density beside the
  * band leaves out the matches flagged in ignore (or NULL): another
  * candidate for an inlier's point, say, lies by it and along its line
  * whatever the geometry, and says nothing of where chance matches fall.
@@ -804,6 +804,10 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
 size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
                           size_t count, double band, uint64_t seed,
                           double H[9]);
+/* Keeps in pool[0..count-1] the matches farther than band (pixels,
+ * image-2 transfer error) from H, in order; returns their count. */
+size_t fmi_off_plane(const fmi_matches *m, const double H[9], size_t *pool,
+                     size_t count, double band);
 /* How many of pool[0..count-1] one F of H's family [e2]x H can gather
  * within band (image-2 distance to their epipolar lines) by chance. */
 size_t fmi_parallax_chance(const fmi_matches *m, const double H[9],
@@ -839,6 +843,16 @@ double fmi_good_sample_probability(fmi_point_groups *g,
 fm_status fmi_one_match_per_point(fmi_point_groups *g, const double *r,
                                   unsigned char *mask, size_t n,
                                   size_t *count);
+/* The inliers (mask) as independent events into *count: the connected
+ * groups of matches, linked by the points they share in either image,
+ * that hold an inlier. Candidates of one point, or a cluster of points
+ * each matched to each of a few others, land near their lines together
+ * under an F that fits one of them; they are one event. The flagged
+ * matches when g is NULL or no point repeats. FM_ENOMEM when out of
+ * memory. */
+fm_status fmi_independent_inliers(fmi_point_groups *g,
+                                  const unsigned char *mask, size_t n,
+                                  size_t *count);
 /* Flags into sharer (n bytes) the matches not flagged in mask that share
  * a point with one that is (another candidate for an inlier's point, or
  * an inlier listed twice): none when g is NULL. FM_ENOMEM when out of
@@ -867,12 +881,16 @@ size_t fmi_lo_row_count(size_t n);
 /* The mixture fit of the Sampson distances r[0..n-1] under an F
  * (mixture.c): inliers half-normal with standard deviation sigma, outliers
  * uniform over the images' extent, by EM from sigma0 and inlier ratio
- * gamma0. mask (or NULL) gets the matches whose posterior of being
- * inliers is at least 1/2, *count their number, *loglik the mixture's log-likelihood.
- * Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the images' scale. */
+ * gamma0. Only the matches flagged in eligible (NULL: every match) may be
+ * inliers; the others are outliers by construction. mask (or NULL; it may
+ * be eligible itself) gets the matches whose posterior of being inliers
+ * is at least 1/2, *count their number, *loglik the mixture's
+ * log-likelihood. Returns sigma, at most FMI_IMPLAUSIBLE_NOISE of the
+ * images' scale. */
 double fmi_mixture_inliers(const fmi_matches *m, const double *r,
-                           double sigma0, double gamma0, unsigned char *mask,
-                           size_t *count, double *loglik);
+                           const unsigned char *eligible, double sigma0,
+                           double gamma0, unsigned char *mask, size_t *count,
+                           double *loglik);
 /* The Sampson distances (pixels) of every match under F. */
 void fmi_sampson_distances(const fmi_matches *m, const double F[9],
                            double *r);

@@ -28,7 +28,8 @@ static double log_inlier(const mixture *x, double base, double r)
   return base - 0.5 * z * z;
 }
 
-static int em_step(mixture *x, const double *r, size_t n)
+static int em_step(mixture *x, const double *r, const unsigned char *eligible,
+                   size_t n)
 {
   /* The posterior of distance r is 1 / (1 + exp(d)), d = log(outlier
    * density) - log(inlier density) = base + r^2 / (2 sigma^2). */
@@ -38,7 +39,7 @@ static int em_step(mixture *x, const double *r, size_t n)
   size_t i;
   for (i = 0; i < n; i++) {
     double d = base + half * r[i] * r[i];
-    double w = d > 700 ? 0 : 1 / (1 + exp(d));
+    double w = d > 700 || (eligible && !eligible[i]) ? 0 : 1 / (1 + exp(d));
     sw += w;
     swr2 += w * r[i] * r[i];
   }
@@ -58,8 +59,9 @@ static int em_step(mixture *x, const double *r, size_t n)
 }
 
 double fmi_mixture_inliers(const fmi_matches *m, const double *r,
-                           double sigma0, double gamma0, unsigned char *mask,
-                           size_t *count, double *loglik)
+                           const unsigned char *eligible, double sigma0,
+                           double gamma0, unsigned char *mask, size_t *count,
+                           double *loglik)
 {
   double scale = fmi_matches_scale(m), rmax = 0, base, out;
   mixture x;
@@ -70,9 +72,12 @@ double fmi_mixture_inliers(const fmi_matches *m, const double *r,
   /* Every match fits to rounding level: noise-free data, nothing to tell
    * apart. */
   if (!(rmax > 1e-10 * scale)) {
-    if (mask)
-      memset(mask, 1, m->n);
-    *count = m->n;
+    for (i = 0, *count = 0; i < m->n; i++) {
+      int in = !eligible || eligible[i];
+      if (mask)
+        mask[i] = (unsigned char)in;
+      *count += (size_t)in;
+    }
     *loglik = HUGE_VAL;
     return 0;
   }
@@ -86,14 +91,22 @@ double fmi_mixture_inliers(const fmi_matches *m, const double *r,
   x.cap = FMI_IMPLAUSIBLE_NOISE * scale;
   x.sigma = fmin(sigma0 > 0 ? sigma0 : rmax, x.cap);
   x.gamma = fmin(fmax(gamma0, 1e-6), 1 - 1e-9);
-  for (it = 0; it < FMI_EM_ITERATIONS && em_step(&x, r, m->n); it++)
+  for (it = 0; it < FMI_EM_ITERATIONS && em_step(&x, r, eligible, m->n);
+       it++)
     ;
   *count = 0;
   x.loglik = 0;
   base = log(x.gamma * 0.7978845608028654 / x.sigma);
   out = log((1 - x.gamma) / x.range);
   for (i = 0; i < m->n; i++) {
-    double in = log_inlier(&x, base, r[i]);
+    double in;
+    if (eligible && !eligible[i]) { /* an outlier by construction */
+      if (mask)
+        mask[i] = 0;
+      x.loglik += out;
+      continue;
+    }
+    in = log_inlier(&x, base, r[i]);
     if (mask)
       mask[i] = in >= out;
     *count += in >= out;

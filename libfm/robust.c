@@ -269,7 +269,7 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
    * lower quartile of a half-normal is 0.3186 sigma), not from the median,
    * which beyond the breakdown point is an outlier's. */
   quartile = fmi_select(sorted, m->n, m->n / 4);
-  *noise = fmi_mixture_inliers(m, scratch,
+  *noise = fmi_mixture_inliers(m, scratch, NULL,
                            quartile > 0 ? quartile / 0.3186 : 1, 0.5, NULL,
                            &count, &loglik);
   /* Or eq. (29)'s sigma is a sizeable share of the images' extent: no
@@ -288,7 +288,6 @@ static int beyond_breakdown(const fmi_matches *m, const double F[9],
  * its band is wider by 2. *on_plane (when not NULL) gets the number of
  * inliers on the dominant homography. */
 static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
-                                  fmi_point_groups *groups,
                                   const unsigned char *mask, double sigma,
                                   size_t *on_plane)
 {
@@ -296,7 +295,6 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
   double minor, *in = malloc(2 * m->n * sizeof *in);
   size_t i, count = 0, parallax, chance, outliers;
   size_t *pool = malloc(m->n * sizeof *pool);
-  unsigned char *sharer;
   uint64_t seed = (uint64_t)self->options[FMI_EST_SEED].integer;
   double H[9];
   int image;
@@ -325,15 +323,7 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
       return FM_EDEGENERATE;
     }
   }
-  /* The inliers' points are copied no longer: the scratch holds which
-   * outliers share one with an inlier. */
-  sharer = (unsigned char *)in;
-  if (fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
-    free(in);
-    free(pool);
-    fmi_message_set(self->message, "out of memory");
-    return FM_ENOMEM;
-  }
+  free(in);
   for (i = 0, count = 0; i < m->n; i++)
     if (mask[i])
       pool[count++] = i;
@@ -343,12 +333,14 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
     *on_plane = count - parallax;
   /* Parallax that false matches also reach, aligned with some F of the
    * plane's family, is no evidence of depth: the inliers off the plane must
-   * outnumber what the outliers gather by chance. Those that share a point
-   * with an inlier are no chance matches: a matcher's other candidates
-   * for an inlier's point lie by it and along its line. */
+   * outnumber what the outliers off it gather by chance. (A false match on
+   * the plane lies on every line of the family, as an inlier on it does,
+   * and is no more parallax: another candidate for an inlier's point on
+   * the plane, say.) */
   for (i = 0, outliers = 0; i < m->n; i++)
-    if (!mask[i] && !sharer[i])
+    if (!mask[i])
       pool[outliers++] = i;
+  outliers = fmi_off_plane(m, H, pool, outliers, 2 * FMI_NOISE_SIGMAS * sigma);
   /* Chance can gather no more than all the outliers. */
   chance = parallax > outliers
                ? outliers
@@ -356,7 +348,6 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
                                      FMI_NOISE_SIGMAS * sigma * sqrt(2.0),
                                      seed);
   free(pool);
-  free(in);
   if (parallax >= 2 && parallax > chance)
     return FM_OK;
   fmi_message_set(self->message, "the %zu inliers all fit one homography "
@@ -425,7 +416,7 @@ static fm_status lmeds(fm_estimator *self, fm_result *r, const fmi_matches *m,
   /* Eq. (29)'s sigma, from a high quantile of the inliers when there are
    * outliers, overstates their noise; the mixture's is the inliers' own
    * (on the Sampson distance). */
-  return check_determined(self, m, NULL, r->inliers, noise, NULL);
+  return check_determined(self, m, r->inliers, noise, NULL);
 }
 
 /* The marginal score of method ransac at threshold tau, and a local
@@ -525,28 +516,41 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   return status;
 }
 
-/* The inliers of F and their noise level by the mixture fit, then at most
- * one inlier per point (groups, NULL when no point repeats): a point has
- * one true match, so of a matcher's candidates for one point only the one
- * nearest its epipolar lines stays, and of a match listed twice one
- * (fmi_one_match_per_point). No correspondence then weighs twice in the
- * fits or their uncertainty. The mixture itself, and with it the noise
- * level and the likelihood by which fits compare, still weighs every
- * match: other candidates for a point that land on its line under F are
- * evidence for F too (without them a dominant plane, whose points may be
- * less noisy than the rest, can outscore the scene's F). FM_EDEGENERATE
- * when fewer than 8 remain. */
+/* The inliers of F and their noise level by the mixture fit, at most one
+ * inlier per point (groups, NULL when no point repeats): a point has one
+ * true match, so of a matcher's candidates for one point only the one
+ * nearest its epipolar lines may be an inlier, and of a match listed twice
+ * one (fmi_one_match_per_point); the mixture over those gives the inliers
+ * and their noise *sigma, in which no correspondence then weighs twice.
+ * The mixture over every match, as the input lists them, gives *loglik,
+ * by which fits compare, and *search_sigma, by which the search's band is
+ * judged (the search scores every match): under the scene's F a point's
+ * other candidates land near its line too (without them a dominant plane,
+ * whose points may be less noisy than the rest, can outscore the scene's
+ * F). Both noise levels start from *sigma. FM_EDEGENERATE when fewer than
+ * 8 inliers remain. */
 static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               fmi_point_groups *groups, const double F[9],
                               double *scratch, double gamma, double *sigma,
-                              unsigned char *mask, size_t *count,
-                              double *loglik)
+                              double *search_sigma, unsigned char *mask,
+                              size_t *count, double *loglik)
 {
+  double sigma0 = *sigma;
+  size_t eligible;
   fmi_sampson_distances(m, F, scratch);
-  *sigma = fmi_mixture_inliers(m, scratch, *sigma, gamma, mask, count, loglik);
-  if (fmi_one_match_per_point(groups, scratch, mask, m->n, count) != FM_OK) {
-    fmi_message_set(self->message, "out of memory");
-    return FM_ENOMEM;
+  *search_sigma = fmi_mixture_inliers(m, scratch, NULL, sigma0, gamma,
+                                      groups ? NULL : mask, count, loglik);
+  *sigma = *search_sigma;
+  if (groups) {
+    double unused;
+    memset(mask, 1, m->n);
+    if (fmi_one_match_per_point(groups, scratch, mask, m->n, &eligible) !=
+        FM_OK) {
+      fmi_message_set(self->message, "out of memory");
+      return FM_ENOMEM;
+    }
+    *sigma = fmi_mixture_inliers(m, scratch, mask, sigma0, gamma, mask, count,
+                                 &unused);
   }
   if (*count >= 8)
     return FM_OK;
@@ -563,20 +567,25 @@ static fm_status linear_fit(fm_estimator *self, fm_result *r,
                             const fmi_matches *m, fmi_point_groups *groups,
                             const fmi_hypothesis *start,
                             double sigma0, double *scratch, double F[9],
-                            double *sigma, double *loglik)
+                            double *sigma, double *search_sigma,
+                            double *loglik)
 {
-  size_t count = start->support, previous = 0;
+  unsigned char *previous = (unsigned char *)(scratch + m->n);
+  size_t count = start->support;
   int round;
   fm_status status = FM_OK;
   memcpy(F, start->F, 9 * sizeof *F);
   *sigma = sigma0;
   for (round = 0; round < FMI_FINAL_ROUNDS && status == FM_OK; round++) {
     status = mixture_step(self, m, groups, F, scratch,
-                          (double)count / (double)m->n, sigma, r->inliers,
-                          &count, loglik);
-    if (status != FM_OK || count == previous)
+                          (double)count / (double)m->n, sigma, search_sigma,
+                          r->inliers, &count, loglik);
+    /* Settled when the inliers are the ones F was fitted to (not merely
+     * as many: one candidate of a point may replace another). */
+    if (status != FM_OK ||
+        (round > 0 && memcmp(previous, r->inliers, m->n) == 0))
       break;
-    previous = count;
+    memcpy(previous, r->inliers, m->n);
     status = refine_inliers(self, r, m, r->inliers, count, FMI_REFINE_NONE,
                             F);
   }
@@ -585,33 +594,41 @@ static fm_status linear_fit(fm_estimator *self, fm_result *r,
 
 /* Rounds of option `refine`'s minimisation over the inliers (mask
  * r->inliers) and the mixture again, until they settle (at most
- * FMI_REFINED_ROUNDS: the minimiser moves F little by then); F, *sigma and
+ * FMI_REFINED_ROUNDS: the minimiser moves F little by then; when the last
+ * round still changed them, F is minimised once more over the final
+ * ones, so that F is always that of the inliers reported); F, *sigma and
  * the mask updated. */
 static fm_status refined_fit(fm_estimator *self, fm_result *r,
                              const fmi_matches *m, fmi_point_groups *groups,
-                             double *scratch,
-                             double F[9], double *sigma, double *loglik)
+                             double *scratch, double F[9], double *sigma,
+                             double *search_sigma, double *loglik)
 {
   int refine = (int)self->options[FMI_EST_REFINE].integer, round;
-  size_t count = fm_result_inlier_count(r), previous;
+  unsigned char *previous = (unsigned char *)(scratch + m->n);
+  size_t count = fm_result_inlier_count(r);
   fm_status status = FM_OK;
+  int settled = 1;
   for (round = 0; round < FMI_REFINED_ROUNDS && status == FM_OK &&
                   refine != FMI_REFINE_NONE; round++) {
-    previous = count;
+    memcpy(previous, r->inliers, m->n);
     status = refine_inliers(self, r, m, r->inliers, count, refine, F);
     if (status == FM_OK)
       status = mixture_step(self, m, groups, F, scratch,
-                            (double)count / (double)m->n, sigma, r->inliers,
-                            &count, loglik);
-    if (count == previous)
+                            (double)count / (double)m->n, sigma,
+                            search_sigma, r->inliers, &count, loglik);
+    settled = memcmp(previous, r->inliers, m->n) == 0;
+    if (settled)
       break;
   }
+  if (status == FM_OK && !settled)
+    status = refine_inliers(self, r, m, r->inliers, count, refine, F);
   return status;
 }
 
 /* What a search and the linear fit of its inliers gave. */
 typedef struct ransac_fit {
   double F[9], sigma, loglik;
+  double search_sigma; /* the noise of every match near F (mixture_step) */
   fmi_refine_report refine;
   size_t inliers, on_plane; /* and how many of them the dominant plane holds */
   int stop;
@@ -620,34 +637,37 @@ typedef struct ransac_fit {
 /* FM_OK when the fit's inliers are more than matches without a common
  * geometry would gather (random matches, say, which some F always fits
  * within their noise): fewer than one such F expected a contrario;
- * FM_EDEGENERATE with a message otherwise. The inliers hold one match a
- * point (mixture_step), and the other candidates for an inlier's point
- * (groups) are no chance trials: they lie by it, along its line, whatever
- * the geometry. scratch: 2 n doubles. */
+ * FM_EDEGENERATE with a message otherwise. Matches linked by shared
+ * points (groups) count as one event (fmi_independent_inliers), and the
+ * other candidates for an inlier's point leave the density beside the
+ * band (fmi_log_false_alarms_F). scratch: 2 n doubles. */
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
                                fmi_point_groups *groups, const double F[9],
                                const unsigned char *mask, size_t count,
                                double *scratch)
 {
   unsigned char *sharer = (unsigned char *)(scratch + m->n);
+  size_t events;
   double lfa;
-  if (fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
+  if (fmi_independent_inliers(groups, mask, m->n, &events) != FM_OK ||
+      fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
   }
-  lfa = fmi_log_false_alarms_F(m, F, mask, groups ? sharer : NULL, count,
+  lfa = fmi_log_false_alarms_F(m, F, mask, groups ? sharer : NULL, events,
                                scratch);
   if (lfa < 0)
     return FM_OK;
-  fmi_message_set(self->message, "the %zu inliers of the best F are no more "
-                  "than chance gathers (%.3g such F expected from matches "
-                  "without a common geometry): the matches show no "
-                  "epipolar geometry", count, exp(lfa));
+  fmi_message_set(self->message, "the %zu inliers of the best F (%zu of them "
+                  "independent) are no more than chance gathers (%.3g such F "
+                  "expected from matches without a common geometry): the "
+                  "matches show no epipolar geometry", count, events,
+                  exp(lfa));
   return FM_EDEGENERATE;
 }
 
 /* The inliers of start (the mixture's EM started at half the threshold),
- * their noise into *sigma; kept in *best (mask in best_mask) when their
+ * the noise of every match near their F into *search_sigma; kept in *best (mask in best_mask) when their
  * log-likelihood exceeds best's by more than margin, they are more than
  * chance gathers, and they determine F (a dominant plane's own inliers,
  * say, do not: then another fit may). */
@@ -657,24 +677,25 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_hypothesis *start, double tau,
                                  double margin, int stop, double *scratch,
                                  ransac_fit *best, unsigned char *best_mask,
-                                 double *sigma)
+                                 double *search_sigma)
 {
   ransac_fit fit;
   fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch,
-                                fit.F, &fit.sigma, &fit.loglik);
+                                fit.F, &fit.sigma, &fit.search_sigma,
+                                &fit.loglik);
   /* The same inliers as the best fit's: their refinement is that fit. */
   if (status == FM_OK && best->loglik > -HUGE_VAL &&
       memcmp(r->inliers, best_mask, m->n) == 0) {
-    *sigma = best->sigma;
+    *search_sigma = best->search_sigma;
     return FM_OK;
   }
   if (status == FM_OK)
     status = refined_fit(self, r, m, groups, scratch, fit.F, &fit.sigma,
-                         &fit.loglik);
+                         &fit.search_sigma, &fit.loglik);
   if (status != FM_OK)
     return status;
   fit.refine = r->refine;
-  *sigma = fit.sigma;
+  *search_sigma = fit.search_sigma;
   fit.stop = stop;
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
@@ -682,8 +703,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   status = beyond_chance(self, m, groups, fit.F, r->inliers, fit.inliers,
                          scratch);
   if (status == FM_OK)
-    status = check_determined(self, m, groups, r->inliers, fit.sigma,
-                              &fit.on_plane);
+    status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;
@@ -697,7 +717,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
  * nevertheless explains the matches better). The parallax is scored at
  * the band of the noise the winner's fit shows, at least tau: off the
  * plane the matches may be noisier than on it. *sigma gets the noise of
- * the winner's fit (0 when it failed). A fit that fails (too few inliers,
+ * every match near the winner's fit (its search_sigma; 0 when it
+ * failed). A fit that fails (too few inliers,
  * F not determined) leaves the others; the status is then the winner's.
  * A fit replaces *best only when likelier by more than margin. */
 static fm_status search_and_fit(fm_estimator *self, fm_result *r,
@@ -739,8 +760,9 @@ static double plane_sample_share(const ransac_fit *fit)
 
 /* The band of the next search after one at tau: FMI_BAND_GROWTH times
  * wider, at most cap; 0 when there is none. Once a fit determines F, a
- * wider band can only help when tau was below the band its noise needs
- * (FMI_NOISE_SIGMAS sigma: the search lost true inliers), or when a
+ * wider band can only help when tau was below the band the noise of the
+ * matches the search scores needs (FMI_NOISE_SIGMAS search_sigma: it lost
+ * true inliers), or when a
  * sample of its inliers is more likely than not degenerate for a plane
  * (then the fit may be the plane's with a few matches off it, tighter than
  * the scene's F); and a band FMI_BAND_REACH times wider than the fit's
@@ -752,7 +774,7 @@ static double next_band(double tau, double cap, const ransac_fit *best)
     return 0;
   if (!(best->loglik > -HUGE_VAL))
     return band;
-  needed = FMI_NOISE_SIGMAS * best->sigma;
+  needed = FMI_NOISE_SIGMAS * best->search_sigma;
   if (band > FMI_BAND_REACH * needed ||
       (tau >= needed && plane_sample_share(best) < 0.5))
     return 0;
@@ -763,7 +785,8 @@ static double next_band(double tau, double cap, const ransac_fit *best)
  * none): the marginal score at a band much wider than the noise lets near
  * outliers in and can prefer a wrong F, and at the cap no wider band is
  * left to try. When a fit determines F and tau exceeds FMI_BAND_GROWTH
- * times the band the noise of it or of the search's winner (sigma) needs,
+ * times the band the noise of the matches near it or near the search's
+ * winner (search_sigma, sigma) needs,
  * that band; when no fit determines F and tau is at the cap, a band
  * FMI_BAND_GROWTH^2 times narrower. */
 static double narrower_band(double tau, double cap, const ransac_fit *best,
@@ -773,7 +796,7 @@ static double narrower_band(double tau, double cap, const ransac_fit *best,
   if (!(best->loglik > -HUGE_VAL))
     return tau < cap ? 0 : tau / (FMI_BAND_GROWTH * FMI_BAND_GROWTH);
   needed = FMI_NOISE_SIGMAS *
-           (sigma > 0 ? fmin(sigma, best->sigma) : best->sigma);
+           (sigma > 0 ? fmin(sigma, best->search_sigma) : best->search_sigma);
   return tau > FMI_BAND_GROWTH * needed ? needed : 0;
 }
 

@@ -313,3 +313,56 @@ fm_status fmi_point_sharers(fmi_point_groups *g, const unsigned char *mask,
   free(used[1]);
   return FM_OK;
 }
+
+/* The root of node i in the union-find forest parent (path halving). */
+static size_t find_root(size_t *parent, size_t i)
+{
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+fm_status fmi_independent_inliers(fmi_point_groups *g,
+                                  const unsigned char *mask, size_t n,
+                                  size_t *count)
+{
+  size_t nodes, i, *parent;
+  unsigned char *seen;
+  int key;
+  if (!g || !(g->group[FMI_KEY_IMAGE1] || g->group[FMI_KEY_IMAGE2])) {
+    for (i = 0, *count = 0; i < n; i++)
+      *count += mask[i] != 0;
+    return FM_OK;
+  }
+  /* Nodes: the matches, then the points of image 1, then of image 2. */
+  nodes = n + g->count[FMI_KEY_IMAGE1] + g->count[FMI_KEY_IMAGE2];
+  parent = malloc(nodes * sizeof *parent);
+  seen = calloc(nodes, 1);
+  if (!parent || !seen) {
+    free(parent);
+    free(seen);
+    return FM_ENOMEM;
+  }
+  for (i = 0; i < nodes; i++)
+    parent[i] = i;
+  for (i = 0; i < n; i++)
+    for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
+      if (g->group[key]) {
+        size_t point = n + (key == FMI_KEY_IMAGE2 ? g->count[FMI_KEY_IMAGE1]
+                                                  : 0) + g->group[key][i];
+        size_t a = find_root(parent, i), b = find_root(parent, point);
+        if (a != b)
+          parent[a] = b;
+      }
+  for (i = 0, *count = 0; i < n; i++)
+    if (mask[i]) {
+      size_t root = find_root(parent, i);
+      *count += !seen[root];
+      seen[root] = 1;
+    }
+  free(parent);
+  free(seen);
+  return FM_OK;
+}

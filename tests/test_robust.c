@@ -602,7 +602,9 @@ static void test_one_match_per_point(void)
 /* Few true matches and as many other candidates for their points: those
  * lie by the true ones whatever the geometry, and are no evidence that
  * chance gathers the inliers. 12 and 16 clean matches, each with one
- * other candidate 2 px away, give F and their own matches as inliers. */
+ * other candidate 2 px away, give F with one inlier per point for all of
+ * them, or all but two (the candidate nearer the line may be taken, or
+ * the noise's tail cut). */
 static void test_few_matches_with_candidates(void)
 {
   size_t n;
@@ -611,8 +613,11 @@ static void test_few_matches_with_candidates(void)
     CHECK(make_scene(&noisy, SCENE_GENERAL, n, 0.3, 0, 13));
     add_candidates(&noisy, n, 2, 14);
     CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
-    if (r)
-      CHECK(fm_result_inlier_count(r) == n);
+    if (r && fm_result_inlier_count(r) + 2 < n)
+      fprintf(stderr, "%zu clean matches with candidates: %zu inliers\n", n,
+              fm_result_inlier_count(r));
+    CHECK(r && fm_result_inlier_count(r) + 2 >= n &&
+          fm_result_inlier_count(r) <= n);
     fm_result_free(r);
   }
 }

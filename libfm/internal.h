@@ -804,10 +804,6 @@ int fmi_plane_parallax(const fmi_matches *m, const fmi_score_config *score,
 size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
                           size_t count, double band, uint64_t seed,
                           double H[9]);
-/* Keeps in pool[0..count-1] the matches farther than band (pixels,
- * image-2 transfer error) from H, in order; returns their count. */
-size_t fmi_off_plane(const fmi_matches *m, const double H[9], size_t *pool,
-                     size_t count, double band);
 /* How many of pool[0..count-1] one F of H's family [e2]x H can gather
  * within band (image-2 distance to their epipolar lines) by chance. */
 size_t fmi_parallax_chance(const fmi_matches *m, const double H[9],

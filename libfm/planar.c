@@ -353,16 +353,6 @@ size_t fmi_parallax_count(const fmi_matches *m, const size_t *pool,
   return outside;
 }
 
-size_t fmi_off_plane(const fmi_matches *m, const double H[9], size_t *pool,
-                     size_t count, double band)
-{
-  size_t k, kept = 0;
-  for (k = 0; k < count; k++)
-    if (transfer_error2(m, H, pool[k]) > band * band)
-      pool[kept++] = pool[k];
-  return kept;
-}
-
 /* Image-2 distance (pixels) of match i to the epipolar line e2 x H u1. */
 static double line_distance(const fmi_matches *m, const double H[9],
                             const double e2[3], size_t i)

@@ -333,14 +333,10 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
     *on_plane = count - parallax;
   /* Parallax that false matches also reach, aligned with some F of the
    * plane's family, is no evidence of depth: the inliers off the plane must
-   * outnumber what the outliers off it gather by chance. (A false match on
-   * the plane lies on every line of the family, as an inlier on it does,
-   * and is no more parallax: another candidate for an inlier's point on
-   * the plane, say.) */
+   * outnumber what the outliers gather by chance. */
   for (i = 0, outliers = 0; i < m->n; i++)
     if (!mask[i])
       pool[outliers++] = i;
-  outliers = fmi_off_plane(m, H, pool, outliers, 2 * FMI_NOISE_SIGMAS * sigma);
   /* Chance can gather no more than all the outliers. */
   chance = parallax > outliers
                ? outliers
@@ -355,6 +351,31 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
                   "about the camera centre, which leaves F undetermined "
                   "(Sect. 5.2)", count, sigma);
   return FM_EDEGENERATE;
+}
+
+/* check_determined for ransac's fit F with inliers mask and noise sigma.
+ * When points repeat (groups), the plane test weighs the matches as the
+ * mixture over every match classifies them, a point's other candidates
+ * near its line included, with that mixture's noise: a plane's inliers
+ * with one candidate chosen per point show the parallax of whichever
+ * candidate lies nearer the line, and the others (as far off the plane)
+ * must count among the outliers whose chance parallax it is weighed
+ * against, as much as the chosen ones among the inliers. scratch: 2 n
+ * doubles. */
+static fm_status plane_test(fm_estimator *self, const fmi_matches *m,
+                            fmi_point_groups *groups, const double F[9],
+                            const unsigned char *mask, double sigma,
+                            double *scratch, size_t *on_plane)
+{
+  unsigned char *every = (unsigned char *)(scratch + m->n);
+  double noise, loglik;
+  size_t count;
+  if (!groups)
+    return check_determined(self, m, mask, sigma, on_plane);
+  fmi_sampson_distances(m, F, scratch);
+  noise = fmi_mixture_inliers(m, scratch, NULL, sigma, 0.5, every, &count,
+                              &loglik);
+  return check_determined(self, m, every, noise, on_plane);
 }
 
 /* LMedS, Sect. 3.7.2: m subsamples from eq. (30), the least median of
@@ -703,7 +724,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   status = beyond_chance(self, m, groups, fit.F, r->inliers, fit.inliers,
                          scratch);
   if (status == FM_OK)
-    status = check_determined(self, m, r->inliers, fit.sigma, &fit.on_plane);
+    status = plane_test(self, m, groups, fit.F, r->inliers, fit.sigma,
+                        scratch, &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;

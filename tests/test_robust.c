@@ -593,6 +593,9 @@ static void test_one_match_per_point(void)
       }
   }
   CHECK(flagged == fm_result_inlier_count(r));
+  /* The inliers' own noise (0.5 px per coordinate), not that of the
+   * candidates 4 px off. */
+  CHECK(fm_result_sigma(r) > 0.35 && fm_result_sigma(r) < 0.65);
   /* Every true match but a few of the noise's tail, once. */
   CHECK(flagged >= 90 && flagged <= 96);
   CHECK(truth_error(F, &clean) <= 1.5 * reference);
@@ -619,6 +622,51 @@ static void test_few_matches_with_candidates(void)
     CHECK(r && fm_result_inlier_count(r) + 2 >= n &&
           fm_result_inlier_count(r) <= n);
     fm_result_free(r);
+  }
+}
+
+/* A plane whose true matches, for a fifth of its points, were replaced by
+ * two other candidates 4 px away in image 1: the nearer of each pair
+ * looks like parallax, and the other is as far off the plane. Parallax
+ * that false matches off the plane reach as well is no depth: ransac
+ * must refuse the plane, seeds 1 to 5. */
+static void test_plane_with_candidates(void)
+{
+  static const double H[9] = {1.1, 0.05, 12, -0.03, 0.95, -7, 1e-4, 2e-4, 1};
+  long long seed;
+  for (seed = 1; seed <= 5; seed++) {
+    fm_estimator *e = fm_estimator_new();
+    fm_result *r = NULL;
+    fmi_rng rng;
+    size_t i;
+    int k;
+    fmi_rng_init(&rng, (uint64_t)seed, 77);
+    noisy.n = 0;
+    for (i = 0; i < 150; i++) {
+      double u[2], w, v[2];
+      u[0] = 640 * fmi_rng_uniform(&rng);
+      u[1] = 480 * fmi_rng_uniform(&rng);
+      w = H[6] * u[0] + H[7] * u[1] + H[8];
+      v[0] = (H[0] * u[0] + H[1] * u[1] + H[2]) / w;
+      v[1] = (H[3] * u[0] + H[4] * u[1] + H[5]) / w;
+      for (k = 0; k < 2; k++) {
+        u[k] += 0.3 * fmi_rng_gaussian(&rng);
+        v[k] += 0.3 * fmi_rng_gaussian(&rng);
+      }
+      for (k = 0; k < (i % 5 ? 1 : 2); k++, noisy.n++) {
+        double angle = 6.283185307179586 * fmi_rng_uniform(&rng);
+        double offset = i % 5 ? 0 : 4;
+        noisy.x1[2 * noisy.n] = u[0] + offset * cos(angle);
+        noisy.x1[2 * noisy.n + 1] = u[1] + offset * sin(angle);
+        memcpy(&noisy.x2[2 * noisy.n], v, sizeof v);
+      }
+    }
+    fm_estimator_set_double(e, "threshold", 1);
+    fm_estimator_set_int(e, "seed", seed);
+    CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r),
+                 FM_EDEGENERATE);
+    fm_result_free(r);
+    fm_estimator_free(e);
   }
 }
 
@@ -657,7 +705,10 @@ static void test_no_geometry(void)
 /* The same when the matcher gave several candidates for each point of
  * image 2: that one of them falls near its line is no more evidence of
  * a geometry. 10 random sets of 20 and 60 points with 3 candidates each,
- * spread 3 px about one position or over the whole image. */
+ * spread 3 px about one position or over the whole image; and 10 sets of
+ * 40 matches in clusters of 3 points within 5 px in image 1 each matched
+ * to each of 3 within 5 px in image 2 (one cluster, whichever match of
+ * it fits, is one event). */
 static void test_no_geometry_with_candidates(void)
 {
   static const size_t sizes[] = {20, 60};
@@ -689,6 +740,30 @@ static void test_no_geometry_with_candidates(void)
                    FM_EDEGENERATE);
       fm_result_free(r);
     }
+  for (set = 0; set < 10; set++) {
+    fm_result *r = NULL;
+    fmi_rng rng;
+    fmi_rng_init(&rng, 300 + (uint64_t)set, 40);
+    for (noisy.n = 0; noisy.n < 40;) {
+      double c[4], p[3][2], q[3][2];
+      int a, b;
+      for (a = 0; a < 4; a++)
+        c[a] = (a % 2 ? 480 : 640) * fmi_rng_uniform(&rng);
+      for (a = 0; a < 3; a++)
+        for (b = 0; b < 2; b++) {
+          p[a][b] = c[b] + 5 * (fmi_rng_uniform(&rng) - 0.5);
+          q[a][b] = c[2 + b] + 5 * (fmi_rng_uniform(&rng) - 0.5);
+        }
+      for (a = 0; a < 3; a++)
+        for (b = 0; b < 3 && noisy.n < 40; b++, noisy.n++) {
+          memcpy(&noisy.x1[2 * noisy.n], p[a], sizeof p[a]);
+          memcpy(&noisy.x2[2 * noisy.n], q[b], sizeof q[b]);
+        }
+    }
+    CHECK_STATUS(fm_estimate(e, noisy.n, noisy.x1, noisy.x2, &r),
+                 FM_EDEGENERATE);
+    fm_result_free(r);
+  }
   fm_estimator_free(e);
 }
 
@@ -818,6 +893,7 @@ int main(void)
   test_few_clean_matches();
   test_one_match_per_point();
   test_few_matches_with_candidates();
+  test_plane_with_candidates();
   test_threshold_insensitive();
   test_threshold_beyond_cap();
   test_sorted();

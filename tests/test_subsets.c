@@ -257,6 +257,37 @@ static void test_one_match_per_point(void)
   CHECK(sharer[1] == 0 && sharer[6] == 0);
 }
 
+/* Independent events: matches linked by shared points are one, however
+ * the links run (a 3 x 3 cluster of points each matched to each, a
+ * chain), and a match sharing nothing is one. */
+static void test_independent_inliers(void)
+{
+  /* Matches 0-8: image-1 points p0..p2 each with image-2 points q0..q2;
+   * 9-10: a chain through image 1, then image 2; 11: alone. */
+  fmi_matches m = matches(12);
+  fmi_point_groups g;
+  unsigned char mask[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+  size_t i, count = 0;
+  for (i = 0; i < 9; i++) {
+    x1[2 * i] = (double)(i / 3);
+    x1[2 * i + 1] = 0;
+    x2[2 * i] = (double)(i % 3);
+    x2[2 * i + 1] = 5;
+  }
+  x1[18] = 20; x1[19] = 0; x2[18] = 30; x2[19] = 5;  /* 9 */
+  x1[20] = 21; x1[21] = 0; x2[20] = 30; x2[21] = 5;  /* 10: q of 9 */
+  x1[22] = 40; x1[23] = 0; x2[22] = 50; x2[23] = 5;  /* 11 */
+  CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
+  CHECK_STATUS(fmi_independent_inliers(&g, mask, 12, &count), FM_OK);
+  CHECK(count == 3);
+  mask[0] = mask[4] = mask[8] = 0;
+  CHECK_STATUS(fmi_independent_inliers(&g, mask, 12, &count), FM_OK);
+  CHECK(count == 2);
+  fmi_point_groups_free(&g);
+  CHECK_STATUS(fmi_independent_inliers(NULL, mask, 12, &count), FM_OK);
+  CHECK(count == 3);
+}
+
 int main(void)
 {
   test_against_enumeration();
@@ -266,5 +297,6 @@ int main(void)
   test_samples_grow();
   test_distinct_matches();
   test_one_match_per_point();
+  test_independent_inliers();
   return test_finish("test_subsets");
 }

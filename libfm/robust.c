@@ -556,22 +556,20 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               double *search_sigma, unsigned char *mask,
                               size_t *count, double *loglik)
 {
-  double sigma0 = *sigma;
-  size_t eligible;
   fmi_sampson_distances(m, F, scratch);
-  *search_sigma = fmi_mixture_inliers(m, scratch, NULL, sigma0, gamma,
-                                      groups ? NULL : mask, count, loglik);
+  *search_sigma = fmi_mixture_inliers(m, scratch, NULL, *sigma, gamma, mask,
+                                      count, loglik);
   *sigma = *search_sigma;
   if (groups) {
+    size_t kept;
     double unused;
-    memset(mask, 1, m->n);
-    if (fmi_one_match_per_point(groups, scratch, mask, m->n, &eligible) !=
-        FM_OK) {
+    if (fmi_one_match_per_point(groups, scratch, mask, m->n, count) != FM_OK) {
       fmi_message_set(self->message, "out of memory");
       return FM_ENOMEM;
     }
-    *sigma = fmi_mixture_inliers(m, scratch, mask, sigma0, gamma, mask, count,
-                                 &unused);
+    /* The noise of the inliers kept, one a point. */
+    *sigma = fmi_mixture_inliers(m, scratch, mask, *search_sigma, gamma, NULL,
+                                 &kept, &unused);
   }
   if (*count >= 8)
     return FM_OK;

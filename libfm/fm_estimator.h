@@ -268,8 +268,8 @@ FM_API double fm_result_cost(const fm_result *self);
  * - sigma: the noise level of the inliers, pixels: the robust standard
  *   deviation of eq. (29) for lmeds (of its residual sqrt(d1^2 + d2^2)) and
  *   m-estimator, the standard deviation of the inlier component of the
- *   Gaussian plus uniform mixture fitted to the Sampson distances for
- *   ransac; NaN for the other methods;
+ *   Gaussian plus uniform mixture fitted to the Sampson distances of the
+ *   inliers (one match per point) for ransac; NaN for the other methods;
  * - samples: subsamples drawn, of which degenerate_samples were rejected
  *   before solving or had no solution (0 for non-sampling methods);
  * - stop_reason: why the sampling stopped ("" for non-sampling methods);

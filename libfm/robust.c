@@ -537,19 +537,19 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
   return status;
 }
 
-/* The inliers of F and their noise level by the mixture fit, at most one
- * inlier per point (groups, NULL when no point repeats): a point has one
- * true match, so of a matcher's candidates for one point only the one
- * nearest its epipolar lines may be an inlier, and of a match listed twice
- * one (fmi_one_match_per_point); the mixture over those gives the inliers
- * and their noise *sigma, in which no correspondence then weighs twice.
- * The mixture over every match, as the input lists them, gives *loglik,
- * by which fits compare, and *search_sigma, by which the search's band is
+/* The inliers of F and their noise level. The mixture over every match,
+ * as the input lists them, classifies the matches and gives *loglik, by
+ * which fits compare, and *search_sigma, by which the search's band is
  * judged (the search scores every match): under the scene's F a point's
  * other candidates land near its line too (without them a dominant plane,
  * whose points may be less noisy than the rest, can outscore the scene's
- * F). Both noise levels start from *sigma. FM_EDEGENERATE when fewer than
- * 8 inliers remain. */
+ * F). Of its inliers at most one per point stays (groups, NULL when no
+ * point repeats): a point has one true match, so of a matcher's
+ * candidates for one point only the one nearest its epipolar lines, and
+ * of a match listed twice one (fmi_one_match_per_point). *sigma, from
+ * which both mixtures start, gets the noise of the inliers kept (the
+ * mixture over them alone), in which no correspondence weighs twice.
+ * FM_EDEGENERATE when fewer than 8 inliers remain. */
 static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               fmi_point_groups *groups, const double F[9],
                               double *scratch, double gamma, double *sigma,

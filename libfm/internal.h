@@ -592,9 +592,10 @@ static inline void fmi_match_u(const fmi_matches *m, size_t i, double u1[2],
  * fmi_log_false_alarms_F: the same for the 7-point F (normalised
  * coordinates) whose band is set by its inliers (mask), count of them
  * independent events (fmi_independent_inliers), n > 7. The density
- * beside the band leaves out the matches flagged in ignore (or NULL): another
- * candidate for an inlier's point, say, lies by it and along its line
- * whatever the geometry, and says nothing of where chance matches fall.
+ * beside the band leaves out the matches flagged in ignore (or NULL):
+ * another candidate for an inlier's point, say, lies by it and along its
+ * line whatever the geometry, and says nothing of where chance matches
+ * fall.
  * They still count among the n matches that chance could have put in
  * the band (a point with k candidates has k chances to land there).
  * scratch: n doubles. */

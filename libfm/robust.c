@@ -686,10 +686,10 @@ static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
 }
 
 /* The inliers of start (the mixture's EM started at half the threshold),
- * the noise of every match near their F into *search_sigma; kept in *best (mask in best_mask) when their
- * log-likelihood exceeds best's by more than margin, they are more than
- * chance gathers, and they determine F (a dominant plane's own inliers,
- * say, do not: then another fit may). */
+ * the noise of every match near their F into *search_sigma; kept in *best
+ * (mask in best_mask) when their log-likelihood exceeds best's by more
+ * than margin, they are more than chance gathers, and they determine F (a
+ * dominant plane's own inliers, say, do not: then another fit may). */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
                                  fmi_point_groups *groups,

@@ -63,8 +63,10 @@ static int one_match_per_point(int n, const double *x1, const double *x2,
 /* The runs of the default method on the tentative matches of pair, at
  * thresholds 0.5, 1, 2 and 3 px and seeds 0 .. seeds - 1, whose F misses
  * the verified points by more than limit px (mean symmetric distance);
- * -1 when the files cannot be read. Every run's inliers must hold one
- * match per point (these matches are tentative: several per point). */
+ * -1 when the files cannot be read. A run that refuses the matches
+ * (with a message: the data are marginal) counts among them. Every run's
+ * inliers must hold one match per point (these matches are tentative:
+ * several per point). */
 static int runs_above(const char *dir, const char *pair, int seeds,
                       double limit)
 {
@@ -94,7 +96,14 @@ static int runs_above(const char *dir, const char *pair, int seeds,
       double mean = 0;
       fm_estimator_set_double(e, "threshold", thresholds[k]);
       fm_estimator_set_int(e, "seed", seed);
-      CHECK_STATUS(fm_estimate(e, (size_t)n, x1, x2, &r), FM_OK);
+      if (fm_estimate(e, (size_t)n, x1, x2, &r) != FM_OK) {
+        printf("%s, threshold %g px, seed %d: refused: %s\n", pair,
+               thresholds[k], seed, fm_estimator_message(e));
+        CHECK(*fm_estimator_message(e) != '\0');
+        above++;
+        fm_estimator_free(e);
+        continue;
+      }
       fm_result_get_F(r, F);
       CHECK_STATUS(fm_result_get_inliers(r, mask), FM_OK);
       CHECK(one_match_per_point(n, x1, x2, mask));

@@ -841,14 +841,18 @@ fm_status fmi_one_match_per_point(fmi_point_groups *g, const double *r,
                                   unsigned char *mask, size_t n,
                                   size_t *count);
 /* The inliers (mask) as independent events into *count: the connected
- * groups of matches, linked by the points they share in either image,
- * that hold an inlier. Candidates of one point, or a cluster of points
- * each matched to each of a few others, land near their lines together
- * under an F that fits one of them; they are one event. The flagged
- * matches when g is NULL or no point repeats. FM_ENOMEM when out of
- * memory. */
+ * groups of matches, linked by the points they share in either image
+ * through the inliers and the matches flagged in link (NULL: every
+ * match), that hold an inlier. Candidates of one point, or a cluster of
+ * points each matched to each of a few others, land near their lines
+ * together under an F that fits one of them; they are one event. (A
+ * false candidate far from its line that happens to be another point's
+ * match links nothing: hence link, the matches near their lines.) The
+ * flagged matches when g is NULL or no point repeats. FM_ENOMEM when out
+ * of memory. */
 fm_status fmi_independent_inliers(fmi_point_groups *g,
-                                  const unsigned char *mask, size_t n,
+                                  const unsigned char *mask,
+                                  const unsigned char *link, size_t n,
                                   size_t *count);
 /* Flags into sharer (n bytes) the matches not flagged in mask that share
  * a point with one that is (another candidate for an inlier's point, or

@@ -353,29 +353,19 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
   return FM_EDEGENERATE;
 }
 
-/* check_determined for ransac's fit F with inliers mask and noise sigma.
- * When points repeat (groups), the plane test weighs the matches as the
- * mixture over every match classifies them, a point's other candidates
- * near its line included, with that mixture's noise: a plane's inliers
- * with one candidate chosen per point show the parallax of whichever
- * candidate lies nearer the line, and the others (as far off the plane)
- * must count among the outliers whose chance parallax it is weighed
- * against, as much as the chosen ones among the inliers. scratch: 2 n
+/* The inliers of F as the mixture over every match classifies them, a
+ * point's other candidates near its line included, into every (n bytes);
+ * returns their noise. The mixture starts from sigma. scratch: n
  * doubles. */
-static fm_status plane_test(fm_estimator *self, const fmi_matches *m,
-                            fmi_point_groups *groups, const double F[9],
-                            const unsigned char *mask, double sigma,
-                            double *scratch, size_t *on_plane)
+static double classify_every(const fmi_matches *m, const double F[9],
+                             double sigma, double *scratch,
+                             unsigned char *every)
 {
-  unsigned char *every = (unsigned char *)(scratch + m->n);
-  double noise, loglik;
+  double loglik;
   size_t count;
-  if (!groups)
-    return check_determined(self, m, mask, sigma, on_plane);
   fmi_sampson_distances(m, F, scratch);
-  noise = fmi_mixture_inliers(m, scratch, NULL, sigma, 0.5, every, &count,
-                              &loglik);
-  return check_determined(self, m, every, noise, on_plane);
+  return fmi_mixture_inliers(m, scratch, NULL, sigma, 0.5, every, &count,
+                             &loglik);
 }
 
 /* LMedS, Sect. 3.7.2: m subsamples from eq. (30), the least median of
@@ -656,19 +646,22 @@ typedef struct ransac_fit {
 /* FM_OK when the fit's inliers are more than matches without a common
  * geometry would gather (random matches, say, which some F always fits
  * within their noise): fewer than one such F expected a contrario;
- * FM_EDEGENERATE with a message otherwise. Matches linked by shared
- * points (groups) count as one event (fmi_independent_inliers), and the
+ * FM_EDEGENERATE with a message otherwise. Inliers linked by shared
+ * points through matches near their lines (every: the mixture's over all
+ * matches; groups) count as one event (fmi_independent_inliers), and the
  * other candidates for an inlier's point leave the density beside the
- * band (fmi_log_false_alarms_F). scratch: 2 n doubles. */
+ * band (fmi_log_false_alarms_F). scratch: 2 n doubles, of which the
+ * first n bytes of the second half are used. */
 static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
                                fmi_point_groups *groups, const double F[9],
-                               const unsigned char *mask, size_t count,
+                               const unsigned char *mask,
+                               const unsigned char *every, size_t count,
                                double *scratch)
 {
   unsigned char *sharer = (unsigned char *)(scratch + m->n);
   size_t events;
   double lfa;
-  if (fmi_independent_inliers(groups, mask, m->n, &events) != FM_OK ||
+  if (fmi_independent_inliers(groups, mask, every, m->n, &events) != FM_OK ||
       fmi_point_sharers(groups, mask, m->n, sharer) != FM_OK) {
     fmi_message_set(self->message, "out of memory");
     return FM_ENOMEM;
@@ -698,6 +691,9 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  ransac_fit *best, unsigned char *best_mask,
                                  double *search_sigma)
 {
+  /* The second half of scratch: beyond_chance's n bytes, then every. */
+  unsigned char *every = (unsigned char *)(scratch + m->n) + m->n;
+  double every_sigma;
   ransac_fit fit;
   fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch,
                                 fit.F, &fit.sigma, &fit.search_sigma,
@@ -719,11 +715,19 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
   fit.inliers = fm_result_inlier_count(r);
-  status = beyond_chance(self, m, groups, fit.F, r->inliers, fit.inliers,
-                         scratch);
+  /* When points repeat, the a-contrario events and the plane test weigh
+   * the matches as the mixture over every match classifies them: a
+   * plane's inliers with one candidate chosen per point show the parallax
+   * of whichever candidate lies nearer the line, and the others (as far
+   * off the plane) must count among the outliers whose chance parallax it
+   * is weighed against. */
+  every_sigma = groups ? classify_every(m, fit.F, fit.sigma, scratch, every)
+                       : fit.sigma;
+  status = beyond_chance(self, m, groups, fit.F, r->inliers,
+                         groups ? every : NULL, fit.inliers, scratch);
   if (status == FM_OK)
-    status = plane_test(self, m, groups, fit.F, r->inliers, fit.sigma,
-                        scratch, &fit.on_plane);
+    status = check_determined(self, m, groups ? every : r->inliers,
+                              every_sigma, &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;

@@ -325,7 +325,8 @@ static size_t find_root(size_t *parent, size_t i)
 }
 
 fm_status fmi_independent_inliers(fmi_point_groups *g,
-                                  const unsigned char *mask, size_t n,
+                                  const unsigned char *mask,
+                                  const unsigned char *link, size_t n,
                                   size_t *count)
 {
   size_t nodes, i, *parent;
@@ -349,7 +350,7 @@ fm_status fmi_independent_inliers(fmi_point_groups *g,
     parent[i] = i;
   for (i = 0; i < n; i++)
     for (key = FMI_KEY_IMAGE1; key <= FMI_KEY_IMAGE2; key++)
-      if (g->group[key]) {
+      if (g->group[key] && (!link || link[i] || mask[i])) {
         size_t point = n + (key == FMI_KEY_IMAGE2 ? g->count[FMI_KEY_IMAGE1]
                                                   : 0) + g->group[key][i];
         size_t a = find_root(parent, i), b = find_root(parent, point);

@@ -625,32 +625,40 @@ static void test_few_matches_with_candidates(void)
   }
 }
 
-/* Every point with a second candidate anywhere in image 2, as a matcher
- * that keeps its two nearest descriptors gives: F to noise level, with
- * one inlier per point. */
+/* Every point with a second candidate in image 2, as a matcher that keeps
+ * its two nearest descriptors gives: anywhere, or another point's match
+ * (which links the two points, though far from its line). F to noise
+ * level, with one inlier per point. */
 static void test_two_candidates_everywhere(void)
 {
-  fm_result *r = NULL;
-  double F[9], reference;
-  fmi_rng rng;
-  size_t i, n = 150;
-  CHECK(make_scene(&noisy, SCENE_GENERAL, n, 0.5, 0, 15));
-  CHECK(make_scene(&clean, SCENE_GENERAL, n, 0, 0, 15));
-  reference = inlier_fit_error(&noisy, &clean);
-  fmi_rng_init(&rng, 16, 0);
-  for (i = 0; i < n; i++, noisy.n++) {
-    memcpy(&noisy.x1[2 * noisy.n], &noisy.x1[2 * i], 2 * sizeof *noisy.x1);
-    noisy.x2[2 * noisy.n] = 640 * fmi_rng_uniform(&rng);
-    noisy.x2[2 * noisy.n + 1] = 480 * fmi_rng_uniform(&rng);
+  int existing;
+  for (existing = 0; existing <= 1; existing++) {
+    fm_result *r = NULL;
+    double F[9], reference;
+    fmi_rng rng;
+    size_t i, n = 150;
+    CHECK(make_scene(&noisy, SCENE_GENERAL, n, 0.5, 0, 15));
+    CHECK(make_scene(&clean, SCENE_GENERAL, n, 0, 0, 15));
+    reference = inlier_fit_error(&noisy, &clean);
+    fmi_rng_init(&rng, 16, 0);
+    for (i = 0; i < n; i++, noisy.n++) {
+      size_t other = (size_t)(fmi_rng_uniform(&rng) * (double)(n - 1));
+      other += other >= i; /* another point, at random */
+      memcpy(&noisy.x1[2 * noisy.n], &noisy.x1[2 * i], 2 * sizeof *noisy.x1);
+      noisy.x2[2 * noisy.n] =
+          existing ? noisy.x2[2 * other] : 640 * fmi_rng_uniform(&rng);
+      noisy.x2[2 * noisy.n + 1] =
+          existing ? noisy.x2[2 * other + 1] : 480 * fmi_rng_uniform(&rng);
+    }
+    CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
+    if (r) {
+      fm_result_get_F(r, F);
+      CHECK(fm_result_inlier_count(r) + 5 >= n &&
+            fm_result_inlier_count(r) <= n);
+      CHECK(truth_error(F, &clean) <= 1.5 * reference);
+    }
+    fm_result_free(r);
   }
-  CHECK_STATUS(run("ransac", &noisy, 1, &r), FM_OK);
-  if (r) {
-    fm_result_get_F(r, F);
-    CHECK(fm_result_inlier_count(r) + 5 >= n &&
-          fm_result_inlier_count(r) <= n);
-    CHECK(truth_error(F, &clean) <= 1.5 * reference);
-  }
-  fm_result_free(r);
 }
 
 /* A plane whose true matches, for a fifth of its points, were replaced by

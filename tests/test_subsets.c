@@ -278,13 +278,17 @@ static void test_independent_inliers(void)
   x1[20] = 21; x1[21] = 0; x2[20] = 30; x2[21] = 5;  /* 10: q of 9 */
   x1[22] = 40; x1[23] = 0; x2[22] = 50; x2[23] = 5;  /* 11 */
   CHECK_STATUS(fmi_point_groups_init(&g, &m), FM_OK);
-  CHECK_STATUS(fmi_independent_inliers(&g, mask, 12, &count), FM_OK);
+  CHECK_STATUS(fmi_independent_inliers(&g, mask, NULL, 12, &count), FM_OK);
   CHECK(count == 3);
+  /* Linked only through the inliers themselves, the cluster's three
+   * (sharing no point) are three events. */
+  CHECK_STATUS(fmi_independent_inliers(&g, mask, mask, 12, &count), FM_OK);
+  CHECK(count == 5);
   mask[0] = mask[4] = mask[8] = 0;
-  CHECK_STATUS(fmi_independent_inliers(&g, mask, 12, &count), FM_OK);
+  CHECK_STATUS(fmi_independent_inliers(&g, mask, NULL, 12, &count), FM_OK);
   CHECK(count == 2);
   fmi_point_groups_free(&g);
-  CHECK_STATUS(fmi_independent_inliers(NULL, mask, 12, &count), FM_OK);
+  CHECK_STATUS(fmi_independent_inliers(NULL, mask, NULL, 12, &count), FM_OK);
   CHECK(count == 3);
 }
 

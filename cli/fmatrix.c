@@ -278,9 +278,14 @@ static void print_summary(FILE *out, const fm_result *r)
   {
     double gric_F, gric_H, sigma;
     fm_result_get_gric(r, &gric_F, &gric_H, &sigma);
-    fprintf(out, "fmatrix: GRIC F %.6g, homography %.6g (sigma %.3g px): "
-            "the matches are better explained by %s\n", gric_F, gric_H,
-            sigma, fm_result_prefers_homography(r) ? "a homography" : "F");
+    if (isnan(gric_F) || isnan(gric_H))
+      fprintf(out, "fmatrix: GRIC: F and a homography not compared (fewer "
+              "than 8 matches to weigh, noise beyond any feature matcher's, "
+              "or no homography through the matches)\n");
+    else
+      fprintf(out, "fmatrix: GRIC F %.6g, homography %.6g (sigma %.3g px): "
+              "the matches are better explained by %s\n", gric_F, gric_H,
+              sigma, fm_result_prefers_homography(r) ? "a homography" : "F");
   }
 }
 

@@ -664,7 +664,10 @@ gric)
   # Too few matches to compare: null scores, no preference.
   "$fmsynth" --n 7 --sigma 0.5 --seed 3 > seven.txt
   run "$fmatrix" --json --method 7point seven.txt; expect_code 0
-  grep -qF '"gric": {"F": null, "homography": null, "sigma": null, "preferred": "F"},' out.txt || fail "7 matches: $(grep gric out.txt)" ;;
+  grep -qF '"gric": {"F": null, "homography": null, "sigma": null, "preferred": "F"},' out.txt || fail "7 matches: $(grep gric out.txt)"
+  run "$fmatrix" --verbose --method 7point seven.txt; expect_code 0
+  expect_err "fmatrix: GRIC: F and a homography not compared"
+  ! grep -q "GRIC F nan" err.txt || fail "7 matches: GRIC printed as nan" ;;
 reconstruct)
   # Cameras and points in the JSON, the same points as text; every point of
   # a clean scene in front of both cameras at a finite distance.

@@ -353,21 +353,6 @@ static fm_status check_determined(fm_estimator *self, const fmi_matches *m,
   return FM_EDEGENERATE;
 }
 
-/* The inliers of F as the mixture over every match classifies them, a
- * point's other candidates near its line included, into every (n bytes);
- * returns their noise. The mixture starts from sigma. scratch: n
- * doubles. */
-static double classify_every(const fmi_matches *m, const double F[9],
-                             double sigma, double *scratch,
-                             unsigned char *every)
-{
-  double loglik;
-  size_t count;
-  fmi_sampson_distances(m, F, scratch);
-  return fmi_mixture_inliers(m, scratch, NULL, sigma, 0.5, every, &count,
-                             &loglik);
-}
-
 /* LMedS, Sect. 3.7.2: m subsamples from eq. (30), the least median of
  * d^2(x2, F x1) + d^2(x1, F^T x2), sigma of eq. (29), inliers within
  * inlier-sigmas sigma, then the refinement over them. */
@@ -536,10 +521,20 @@ static fm_status ransac_search(fm_estimator *self, fm_result *r,
  * F). Of its inliers at most one per point stays (groups, NULL when no
  * point repeats): a point has one true match, so of a matcher's
  * candidates for one point only the one nearest its epipolar lines, and
- * of a match listed twice one (fmi_one_match_per_point). *sigma, from
- * which both mixtures start, gets the noise of the inliers kept (the
- * mixture over them alone), in which no correspondence weighs twice.
- * FM_EDEGENERATE when fewer than 8 inliers remain. */
+ * of a match listed twice one (fmi_one_match_per_point); the inliers
+ * before that go to every_inliers. *sigma, from which both mixtures
+ * start, gets the noise of the inliers kept (the mixture over them
+ * alone), in which no correspondence weighs twice. FM_EDEGENERATE when
+ * fewer than 8 inliers remain. */
+/* Where mixture_step keeps, when points repeat, the mixture's inliers
+ * over every match before one per point is kept (n bytes): the second n
+ * bytes of the second half of the 2 n doubles of scratch (its first n
+ * bytes hold the fits' previous mask, then beyond_chance's flags). */
+static unsigned char *every_inliers(const fmi_matches *m, double *scratch)
+{
+  return (unsigned char *)(scratch + m->n) + m->n;
+}
+
 static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
                               fmi_point_groups *groups, const double F[9],
                               double *scratch, double gamma, double *sigma,
@@ -553,6 +548,7 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
   if (groups) {
     size_t kept;
     double unused;
+    memcpy(every_inliers(m, scratch), mask, m->n);
     if (fmi_one_match_per_point(groups, scratch, mask, m->n, count) != FM_OK) {
       fmi_message_set(self->message, "out of memory");
       return FM_ENOMEM;
@@ -691,9 +687,6 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  ransac_fit *best, unsigned char *best_mask,
                                  double *search_sigma)
 {
-  /* The second half of scratch: beyond_chance's n bytes, then every. */
-  unsigned char *every = (unsigned char *)(scratch + m->n) + m->n;
-  double every_sigma;
   ransac_fit fit;
   fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch,
                                 fit.F, &fit.sigma, &fit.search_sigma,
@@ -716,18 +709,19 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
     return FM_OK;
   fit.inliers = fm_result_inlier_count(r);
   /* When points repeat, the a-contrario events and the plane test weigh
-   * the matches as the mixture over every match classifies them: a
+   * the matches as the mixture over every match classifies them (its
+   * inliers and noise, search_sigma, from the last mixture_step): a
    * plane's inliers with one candidate chosen per point show the parallax
    * of whichever candidate lies nearer the line, and the others (as far
    * off the plane) must count among the outliers whose chance parallax it
-   * is weighed against. */
-  every_sigma = groups ? classify_every(m, fit.F, fit.sigma, scratch, every)
-                       : fit.sigma;
+   * is weighed against. Without repeats the two mixtures are one. */
   status = beyond_chance(self, m, groups, fit.F, r->inliers,
-                         groups ? every : NULL, fit.inliers, scratch);
+                         groups ? every_inliers(m, scratch) : NULL,
+                         fit.inliers, scratch);
   if (status == FM_OK)
-    status = check_determined(self, m, groups ? every : r->inliers,
-                              every_sigma, &fit.on_plane);
+    status = check_determined(self, m,
+                              groups ? every_inliers(m, scratch) : r->inliers,
+                              fit.search_sigma, &fit.on_plane);
   if (status != FM_OK)
     return status;
   *best = fit;

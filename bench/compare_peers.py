@@ -15,7 +15,7 @@ one, and "default" for the libfm configurations at their own threshold.
 usage: compare_peers.py LIB [--libfm CONFIG ...] [--peers LIST]
        [--thresholds 0.5,1,2,3] [--seeds 10] [--data DIR] [--out FILE.md]
        [--first-seed S] [--pair-threshold T] [--confidence P]
-       [--max-iterations N] [--quick] [--per-threshold]
+       [--max-iterations N] [--quick] [--per-threshold] [--unique]
 CONFIG is a method and options set by name, e.g. "lmeds" or
 "magsac:threshold=1,confidence=0.999".
 """
@@ -34,14 +34,24 @@ from libfm_ctypes import Libfm  # noqa: E402
 LOST_PX = 5.0
 
 
-def load_pairs(data):
-    """[(name, width, height, matches x1 x2, gt x1 x2)] from index.tsv."""
+def first_of_each_row(m):
+    """The rows of m without exact repeats, the first of each kept, in
+    their order."""
+    _, first = np.unique(m, axis=0, return_index=True)
+    return m[np.sort(first)]
+
+
+def load_pairs(data, unique=False):
+    """[(name, width, height, matches x1 x2, gt x1 x2)] from index.tsv;
+    unique: without the matches' exactly repeated rows."""
     pairs = []
     with open(os.path.join(data, "index.tsv")) as f:
         next(f)
         for line in f:
             name, w, h = line.split("\t")[:3]
             m = np.loadtxt(os.path.join(data, name + ".matches"), comments="#", ndmin=2)
+            if unique:
+                m = first_of_each_row(m)
             g = np.loadtxt(os.path.join(data, name + ".gt"), comments="#", ndmin=2)
             pairs.append((name, float(w), float(h), m, g))
     return pairs
@@ -105,6 +115,9 @@ def main():
     ap.add_argument("--confidence", type=float, default=0.99)
     ap.add_argument("--max-iterations", type=int, default=10000)
     ap.add_argument("--quick", action="store_true", help="3 seeds, thresholds 1,3")
+    ap.add_argument("--unique", action="store_true",
+                    help="drop the exactly repeated rows of the matches (kusvod2's matcher "
+                    "lists some matches two to four times; a matcher that does not)")
     ap.add_argument("--per-threshold", action="store_true",
                     help="also a per-pair table at each threshold, every method at it")
     a = ap.parse_args()
@@ -115,7 +128,7 @@ def main():
         thresholds.append(a.pair_threshold)
         thresholds.sort()
 
-    pairs = load_pairs(a.data)
+    pairs = load_pairs(a.data, a.unique)
     size_of = {}  # the image sizes of the pair being run (pymagsac, superansac)
 
     def image_size(x1, x2):
@@ -148,7 +161,7 @@ def main():
 
     out = []
     w = out.append
-    w(f"kusvod2, {len(pairs)} pairs x {a.seeds} seeds (from {a.first_seed}); cells: mean over pairs of the "
+    w(f"kusvod2{' without repeated rows' if a.unique else ''}, {len(pairs)} pairs x {a.seeds} seeds (from {a.first_seed}); cells: mean over pairs of the "
       f"per-pair median error (px) / runs above {LOST_PX:g} px of {len(pairs) * a.seeds}; "
       f"peers at confidence {a.confidence}, max iterations {a.max_iterations}; "
       f"libfm {fm.version()}.\n")

@@ -11,6 +11,10 @@
  * of sigma at which it stops. */
 #define FMI_EM_ITERATIONS 100
 #define FMI_EM_TOLERANCE 1e-6
+/* Beyond this log-density ratio a match's posterior (1 / (1 + e^40) =
+ * 4e-18) and its share of the log-likelihood (log1p(e^-40)) are below the
+ * rounding of the sums they enter: exp need not be called. */
+#define FMI_EM_NEGLIGIBLE 40.0
 
 /* The mixture: inliers half-normal with standard deviation sigma and
  * share gamma, outliers uniform on [0, range] (the largest distance, at
@@ -39,7 +43,9 @@ static int em_step(mixture *x, const double *r, const unsigned char *eligible,
   size_t i;
   for (i = 0; i < n; i++) {
     double d = base + half * r[i] * r[i];
-    double w = d > 700 || (eligible && !eligible[i]) ? 0 : 1 / (1 + exp(d));
+    double w = d > FMI_EM_NEGLIGIBLE || (eligible && !eligible[i])
+                   ? 0
+                   : 1 / (1 + exp(d));
     sw += w;
     swr2 += w * r[i] * r[i];
   }
@@ -110,7 +116,9 @@ double fmi_mixture_inliers(const fmi_matches *m, const double *r,
     if (mask)
       mask[i] = in >= out;
     *count += in >= out;
-    x.loglik += fmax(in, out) + log1p(exp(-fabs(in - out)));
+    x.loglik += fmax(in, out);
+    if (fabs(in - out) < FMI_EM_NEGLIGIBLE)
+      x.loglik += log1p(exp(-fabs(in - out)));
   }
   *loglik = x.loglik;
   return x.sigma;

@@ -32,6 +32,8 @@ import numpy as np  # noqa: E402
 from libfm_ctypes import Libfm  # noqa: E402
 
 LOST_PX = 5.0
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "data",
+                    "kusvod2")
 
 
 def first_of_each_row(m):
@@ -107,8 +109,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--first-seed", type=int, default=0,
                     help="seeds are FIRST ... FIRST + SEEDS - 1 (another set shows the scatter)")
-    ap.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                   "..", "..", "shared", "data", "kusvod2"))
+    ap.add_argument("--data", default=DATA)
     ap.add_argument("--out", help="write the markdown here (default: stdout)")
     ap.add_argument("--pair-threshold", type=float, default=2.0,
                     help="threshold of the peers in the per-pair table (libfm: its default)")
@@ -197,11 +198,7 @@ def main():
             for name, _, _, m, _ in pairs:
                 cells = [fmt(statistics.median(results[lab][t][0][name])) for lab in at]
                 w(f"| {name} | {len(m)} | " + " | ".join(cells) + " |")
-    text = "\n".join(out) + "\n"
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
-    print(text)
+    P.write_markdown(out, a.out)
 
 
 if __name__ == "__main__":

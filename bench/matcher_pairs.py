@@ -27,7 +27,7 @@ import peers as P  # noqa: E402  (before numpy: single-thread pools)
 import numpy as np  # noqa: E402
 import cv2  # noqa: E402
 from libfm_ctypes import Libfm  # noqa: E402
-from compare_peers import LOST_PX, fmt, load_pairs, run_method  # noqa: E402
+from compare_peers import DATA, LOST_PX, fmt, load_pairs, run_method  # noqa: E402
 
 RATIOS = (0.8, 0.9, 1.0)
 
@@ -83,8 +83,7 @@ def main():
     ap.add_argument("--features", type=int, default=4000)
     ap.add_argument("--confidence", type=float, default=0.99)
     ap.add_argument("--max-iterations", type=int, default=10000)
-    ap.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                   "..", "..", "shared", "data", "kusvod2"))
+    ap.add_argument("--data", default=DATA)
     ap.add_argument("--out", help="write the markdown here (default: stdout)")
     a = ap.parse_args()
     thresholds = [float(t) for t in a.thresholds.split(",") if t]
@@ -96,6 +95,7 @@ def main():
             sets.append((label, w, h, m, gt))
     if not sets:
         sys.exit("no image pairs (or no detector) found under " + os.path.join(a.data, "images"))
+    shares = {name: true_share(fm, m, gt) for name, _, _, m, gt in sets}
     size_of = {}
 
     def image_size(x1, x2):
@@ -129,14 +129,10 @@ def main():
             for lab in labels:
                 e = errors[lab, t][name]
                 cells.append(f"{fmt(statistics.median(e))} / {sum(x > LOST_PX for x in e)}")
-            out.append(f"| {name} | {len(m)} | {true_share(fm, m, gt):.2f} | " + " | ".join(cells) + " |")
+            out.append(f"| {name} | {len(m)} | {shares[name]:.2f} | " + " | ".join(cells) + " |")
         lost = [sum(x > LOST_PX for s in errors[lab, t].values() for x in s) for lab in labels]
         out.append("| runs above %g px | | | " % LOST_PX + " | ".join(str(x) for x in lost) + " |")
-    text = "\n".join(out) + "\n"
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
-    print(text)
+    P.write_markdown(out, a.out)
 
 
 if __name__ == "__main__":

@@ -47,6 +47,15 @@ PEER_NAMES = ("cv-magsac", "cv-accurate", "cv-ransac", "cv-lmeds", "poselib",
               "colmap", "pymagsac", "superansac")
 
 
+def write_markdown(lines, path=None):
+    """The lines of a benchmark's markdown to path (when given) and stdout."""
+    text = "\n".join(lines) + "\n"
+    if path:
+        with open(path, "w") as f:
+            f.write(text)
+    print(text)
+
+
 def homogeneous(x):
     return np.c_[x, np.ones(len(x))]
 

@@ -142,11 +142,7 @@ def main():
             line += [f"{1e3 * wall:.3f}", per, f"{rms:.3f}" if np.isfinite(rms) else "inf",
                      str(ok), f"{ratio:.2f}"]
         out.append("| " + " | ".join(line) + " |")
-    text = "\n".join(out) + "\n"
-    if a.out:
-        with open(a.out, "w") as fh:
-            fh.write(text)
-    print(text)
+    P.write_markdown(out, a.out)
 
 
 if __name__ == "__main__":

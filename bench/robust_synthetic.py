@@ -98,11 +98,7 @@ def main():
         cells = [f"{100 * success[label][f]:.0f}" for f in fractions]
         out.append(f"| {label} | " + " | ".join(cells) +
                    f" | {1e3 * statistics.median(times[label]):.3f} |")
-    text = "\n".join(out) + "\n"
-    if a.out:
-        with open(a.out, "w") as fh:
-            fh.write(text)
-    print(text)
+    P.write_markdown(out, a.out)
 
 
 if __name__ == "__main__":

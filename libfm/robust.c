@@ -736,7 +736,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
  * the band of the noise the winner's fit shows, at least tau: off the
  * plane the matches may be noisier than on it. *sigma gets the noise of
  * every match near the winner's fit (its search_sigma; 0 when it
- * failed). A fit that fails (too few inliers,
+ * failed), *widest the larger of that and the parallax fit's, whether or
+ * not either was kept. A fit that fails (too few inliers,
  * F not determined) leaves the others; the status is then the winner's.
  * A fit replaces *best only when likelier by more than margin. */
 static fm_status search_and_fit(fm_estimator *self, fm_result *r,
@@ -744,13 +745,14 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
                                 double margin, long long budget,
                                 fmi_point_groups *groups, double *scratch,
                                 ransac_fit *best, unsigned char *best_mask,
-                                double *sigma)
+                                double *sigma, double *widest)
 {
   fmi_search_report rep;
   fmi_hypothesis plane;
   double other_sigma = 0;
   fm_status winner, other;
   *sigma = 0;
+  *widest = 0;
   winner = ransac_search(self, r, m, tau, budget, groups, scratch, &rep);
   if (winner != FM_OK)
     return winner;
@@ -763,6 +765,7 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   if (other == FM_OK && plane.score < HUGE_VAL)
     other = keep_better_fit(self, r, m, groups, &plane, tau, margin,
                             rep.stop, scratch, best, best_mask, &other_sigma);
+  *widest = fmax(*sigma, other_sigma);
   return other == FM_ENOMEM ? other : winner;
 }
 
@@ -779,22 +782,25 @@ static double plane_sample_share(const ransac_fit *fit)
 /* The band of the next search after one at tau: FMI_BAND_GROWTH times
  * wider, at most cap; 0 when there is none. Once a fit determines F, a
  * wider band can only help when tau was below the band the noise of the
- * matches the search scores needs (FMI_NOISE_SIGMAS search_sigma: it lost
- * true inliers), or when a
- * sample of its inliers is more likely than not degenerate for a plane
- * (then the fit may be the plane's with a few matches off it, tighter than
- * the scene's F); and a band FMI_BAND_REACH times wider than the fit's
- * noise needs could only let outliers in. */
-static double next_band(double tau, double cap, const ransac_fit *best)
+ * matches the searches score needs (FMI_NOISE_SIGMAS times the larger of
+ * the best fit's search_sigma and sigma, the noisiest of the last
+ * search's fits, kept or not: it lost true inliers), when the last
+ * search's fits all failed (sigma 0: it showed nothing of the band), or
+ * when a sample of the best fit's inliers is more likely than not
+ * degenerate for a plane (then the fit may be the plane's with a few
+ * matches off it, tighter than the scene's F); and a band FMI_BAND_REACH
+ * times wider than the noise needs could only let outliers in. */
+static double next_band(double tau, double cap, const ransac_fit *best,
+                        double sigma)
 {
   double band = fmin(tau * FMI_BAND_GROWTH, cap), needed;
   if (!(tau < cap))
     return 0;
   if (!(best->loglik > -HUGE_VAL))
     return band;
-  needed = FMI_NOISE_SIGMAS * best->search_sigma;
+  needed = FMI_NOISE_SIGMAS * fmax(best->search_sigma, sigma);
   if (band > FMI_BAND_REACH * needed ||
-      (tau >= needed && plane_sample_share(best) < 0.5))
+      (sigma > 0 && tau >= needed && plane_sample_share(best) < 0.5))
     return 0;
   return band;
 }
@@ -876,19 +882,19 @@ static fm_status ransac(fm_estimator *self, fm_result *r,
   best.loglik = -HUGE_VAL;
   for (k = 0; k < FMI_SEARCHES && status != FM_ENOMEM && budget > 0 &&
               tau > 0; k++) {
-    double sigma;
+    double sigma, widest;
     /* The band of a later search is one more parameter the data chose:
      * its fit must beat the earlier ones by the BIC charge for it. */
     double margin = k > 0 ? 0.5 * log((double)m->n) : 0;
     status = search_and_fit(self, r, m, tau, margin, budget, shared,
-                            scratch, &best, best_mask, &sigma);
+                            scratch, &best, best_mask, &sigma, &widest);
     drawn += r->samples;
     degenerate += r->degenerate_samples;
     budget -= r->samples;
     if (k == 0)
       first = status;
     narrow = k == 0 ? narrower_band(tau, cap, &best, sigma) : 0;
-    tau = narrow > 0 ? narrow : next_band(tau, cap, &best);
+    tau = narrow > 0 ? narrow : next_band(tau, cap, &best, widest);
   }
   if (status != FM_ENOMEM && best.loglik > -HUGE_VAL) {
     install_fit(self, r, m, &best, best_mask);

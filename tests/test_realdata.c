@@ -137,12 +137,19 @@ static void box_at_every_threshold(const char *dir)
  * runner-up of a batch its chance, and the a-contrario test must not take
  * the other candidates for the inliers' points for chance matches. Of 40
  * runs, fewer than a quarter may miss (the stopping rule that took every
- * sample as usable lost 18). */
+ * sample as usable lost 18). At 0.5 and 1 px the first search's fit
+ * is a plane with a few matches off it, 4.9 px off the verified points,
+ * and a later search at a band twice as wide finds the pair's F (1.4 px)
+ * only when the widening heeds the fits of the search between, kept or
+ * not: their noise, or that they all failed (heeding the kept fit's noise
+ * alone missed 9 of the 40 runs by more than 3 px). */
 static void plant_at_every_threshold(const char *dir)
 {
   int above = runs_above(dir, "plant", 10, 5.0);
-  printf("plant: %d of 40 runs above 5 px\n", above);
+  int above3 = runs_above(dir, "plant", 10, 3.0);
+  printf("plant: %d of 40 runs above 5 px, %d above 3 px\n", above, above3);
   CHECK(above >= 0 && above < 10);
+  CHECK(above3 >= 0 && above3 <= 6);
 }
 
 /* booksh: at a threshold well above the matches' noise, the score of the

@@ -566,14 +566,15 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
 
 /* Rounds of "inliers and noise level from the mixture, least-squares F of
  * the inliers" (cheap: the 8-point step of Sect. 3.7.2) from start until
- * the inliers settle. F, *sigma, the mask r->inliers and *loglik get the
- * result. */
+ * the inliers settle, or until they are those of a fit already made
+ * (known, NULL when there is none): from its inliers the rounds lead to
+ * that fit. F, *sigma, the mask r->inliers and *loglik get the result. */
 static fm_status linear_fit(fm_estimator *self, fm_result *r,
                             const fmi_matches *m, fmi_point_groups *groups,
                             const fmi_hypothesis *start,
-                            double sigma0, double *scratch, double F[9],
-                            double *sigma, double *search_sigma,
-                            double *loglik)
+                            const unsigned char *known, double sigma0,
+                            double *scratch, double F[9], double *sigma,
+                            double *search_sigma, double *loglik)
 {
   unsigned char *previous = (unsigned char *)(scratch + m->n);
   size_t count = start->support;
@@ -588,7 +589,8 @@ static fm_status linear_fit(fm_estimator *self, fm_result *r,
     /* Settled when the inliers are the ones F was fitted to (not merely
      * as many: one candidate of a point may replace another). */
     if (status != FM_OK ||
-        (round > 0 && memcmp(previous, r->inliers, m->n) == 0))
+        (round > 0 && memcmp(previous, r->inliers, m->n) == 0) ||
+        (known && memcmp(known, r->inliers, m->n) == 0))
       break;
     memcpy(previous, r->inliers, m->n);
     status = refine_inliers(self, r, m, r->inliers, count, FMI_REFINE_NONE,
@@ -688,9 +690,10 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  double *search_sigma)
 {
   ransac_fit fit;
-  fm_status status = linear_fit(self, r, m, groups, start, tau / 2, scratch,
-                                fit.F, &fit.sigma, &fit.search_sigma,
-                                &fit.loglik);
+  const unsigned char *known = best->loglik > -HUGE_VAL ? best_mask : NULL;
+  fm_status status = linear_fit(self, r, m, groups, start, known, tau / 2,
+                                scratch, fit.F, &fit.sigma,
+                                &fit.search_sigma, &fit.loglik);
   /* The same inliers as the best fit's: their refinement is that fit. */
   if (status == FM_OK && best->loglik > -HUGE_VAL &&
       memcmp(r->inliers, best_mask, m->n) == 0) {

@@ -680,14 +680,16 @@ static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
  * the noise of every match near their F into *search_sigma; kept in *best
  * (mask in best_mask) when their log-likelihood exceeds best's by more
  * than margin, they are more than chance gathers, and they determine F (a
- * dominant plane's own inliers, say, do not: then another fit may). */
+ * dominant plane's own inliers, say, do not: then another fit may).
+ * *candidate gets the same noise unless the fit failed or was found not
+ * to determine F (0 then): the noise of a fit that may be the scene's. */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
                                  fmi_point_groups *groups,
                                  const fmi_hypothesis *start, double tau,
                                  double margin, int stop, double *scratch,
                                  ransac_fit *best, unsigned char *best_mask,
-                                 double *search_sigma)
+                                 double *search_sigma, double *candidate)
 {
   ransac_fit fit;
   const unsigned char *known = best->loglik > -HUGE_VAL ? best_mask : NULL;
@@ -697,7 +699,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   /* The same inliers as the best fit's: their refinement is that fit. */
   if (status == FM_OK && best->loglik > -HUGE_VAL &&
       memcmp(r->inliers, best_mask, m->n) == 0) {
-    *search_sigma = best->search_sigma;
+    *search_sigma = *candidate = best->search_sigma;
     return FM_OK;
   }
   if (status == FM_OK)
@@ -706,7 +708,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   if (status != FM_OK)
     return status;
   fit.refine = r->refine;
-  *search_sigma = fit.search_sigma;
+  *search_sigma = *candidate = fit.search_sigma;
   fit.stop = stop;
   if (!(fit.loglik > best->loglik + margin))
     return FM_OK;
@@ -721,10 +723,13 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
   status = beyond_chance(self, m, groups, fit.F, r->inliers,
                          groups ? every_inliers(m, scratch) : NULL,
                          fit.inliers, scratch);
-  if (status == FM_OK)
+  if (status == FM_OK) {
     status = check_determined(self, m,
                               groups ? every_inliers(m, scratch) : r->inliers,
                               fit.search_sigma, &fit.on_plane);
+    if (status != FM_OK)
+      *candidate = 0;
+  }
   if (status != FM_OK)
     return status;
   *best = fit;
@@ -739,8 +744,8 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
  * the band of the noise the winner's fit shows, at least tau: off the
  * plane the matches may be noisier than on it. *sigma gets the noise of
  * every match near the winner's fit (its search_sigma; 0 when it
- * failed), *widest the larger of that and the parallax fit's, whether or
- * not either was kept. A fit that fails (too few inliers,
+ * failed), *widest the larger of the two fits' candidate noise levels,
+ * whether or not either was kept. A fit that fails (too few inliers,
  * F not determined) leaves the others; the status is then the winner's.
  * A fit replaces *best only when likelier by more than margin. */
 static fm_status search_and_fit(fm_estimator *self, fm_result *r,
@@ -752,7 +757,7 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
 {
   fmi_search_report rep;
   fmi_hypothesis plane;
-  double other_sigma = 0;
+  double other_sigma = 0, cand1 = 0, cand2 = 0;
   fm_status winner, other;
   *sigma = 0;
   *widest = 0;
@@ -760,15 +765,16 @@ static fm_status search_and_fit(fm_estimator *self, fm_result *r,
   if (winner != FM_OK)
     return winner;
   winner = keep_better_fit(self, r, m, groups, &rep.best, tau, margin,
-                           rep.stop, scratch, best, best_mask, sigma);
+                           rep.stop, scratch, best, best_mask, sigma, &cand1);
   if (winner == FM_ENOMEM)
     return winner;
   other = plane_parallax(self, m, fmax(tau, FMI_NOISE_SIGMAS * *sigma),
                          rep.best.support / 2, rep.drawn, scratch, &plane);
   if (other == FM_OK && plane.score < HUGE_VAL)
     other = keep_better_fit(self, r, m, groups, &plane, tau, margin,
-                            rep.stop, scratch, best, best_mask, &other_sigma);
-  *widest = fmax(*sigma, other_sigma);
+                            rep.stop, scratch, best, best_mask, &other_sigma,
+                            &cand2);
+  *widest = fmax(cand1, cand2);
   return other == FM_ENOMEM ? other : winner;
 }
 
@@ -787,8 +793,9 @@ static double plane_sample_share(const ransac_fit *fit)
  * wider band can only help when tau was below the band the noise of the
  * matches the searches score needs (FMI_NOISE_SIGMAS times the larger of
  * the best fit's search_sigma and sigma, the noisiest of the last
- * search's fits, kept or not: it lost true inliers), when the last
- * search's fits all failed (sigma 0: it showed nothing of the band), or
+ * search's fits that may determine F, kept or not: a fit of chance
+ * inliers, or one less likely than the best, may still be the scene's F
+ * seen through too narrow a band; the search lost true inliers), or
  * when a sample of the best fit's inliers is more likely than not
  * degenerate for a plane (then the fit may be the plane's with a few
  * matches off it, tighter than the scene's F); and a band FMI_BAND_REACH
@@ -803,7 +810,7 @@ static double next_band(double tau, double cap, const ransac_fit *best,
     return band;
   needed = FMI_NOISE_SIGMAS * fmax(best->search_sigma, sigma);
   if (band > FMI_BAND_REACH * needed ||
-      (sigma > 0 && tau >= needed && plane_sample_share(best) < 0.5))
+      (tau >= needed && plane_sample_share(best) < 0.5))
     return 0;
   return band;
 }

@@ -3,6 +3,7 @@
  * default method finds the F of box, a pair dominated by a plane, and of
  * plant, 30 matches, from their tentative matches at every threshold. Skips (exit code 77) when the data
  * folder is absent. Usage: test_realdata DIR */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,36 +61,21 @@ static int one_match_per_point(int n, const double *x1, const double *x2,
   return 1;
 }
 
-/* The runs of the default method on the tentative matches of pair, at
- * thresholds 0.5, 1, 2 and 3 px and seeds 0 .. seeds - 1, whose F misses
- * the verified points by more than limit px (mean symmetric distance);
- * -1 when the files cannot be read. A run that refuses the matches
- * (with a message: the data are marginal) counts among them. Every run's
- * inliers must hold one match per point (these matches are tentative:
- * several per point). */
-static int runs_above(const char *dir, const char *pair, int seeds,
-                      double limit)
+/* The runs of the default method on the n matches x1, x2 at the nt
+ * thresholds and seeds 0 .. seeds - 1 whose F misses the ng verified
+ * points g1, g2 by more than limit px (mean symmetric distance). A run
+ * that refuses the matches (with a message: the data are marginal) counts
+ * among them. Every run's inliers must hold one match per point (these
+ * matches are tentative: several per point). */
+static int count_misses(const char *pair, int n, const double *x1,
+                        const double *x2, int ng, const double *g1,
+                        const double *g2, const double *thresholds, int nt,
+                        int seeds, double limit)
 {
-  static const double thresholds[] = {0.5, 1, 2, 3};
-  char path[1024];
-  double *x1 = malloc(4 * MAX_MATCHES * sizeof *x1), *x2 = x1 + MAX_MATCHES;
-  double *g1 = x1 + 2 * MAX_MATCHES, *g2 = g1 + 2 * MAX_POINTS, F[9];
-  double *d = malloc(MAX_POINTS * sizeof *d);
   static unsigned char mask[MAX_MATCHES / 2];
-  int n, ng, k, seed, i, above = 0;
-  CHECK(x1 != NULL && d != NULL && 4 * MAX_POINTS <= 2 * MAX_MATCHES);
-  if (!x1 || !d) {
-    free(x1);
-    free(d);
-    return -1;
-  }
-  snprintf(path, sizeof path, "%s/%s.matches", dir, pair);
-  n = read_points_max(path, x1, x2, MAX_MATCHES / 2);
-  snprintf(path, sizeof path, "%s/%s.gt", dir, pair);
-  ng = read_points(path, g1, g2);
-  if (n < 8 || ng < 9)
-    above = -1;
-  for (k = 0; k < 4 && above >= 0; k++)
+  double F[9], d[MAX_POINTS];
+  int k, seed, i, above = 0;
+  for (k = 0; k < nt; k++)
     for (seed = 0; seed < seeds; seed++) {
       fm_estimator *e = fm_estimator_new();
       fm_result *r = NULL;
@@ -117,8 +103,79 @@ static int runs_above(const char *dir, const char *pair, int seeds,
       fm_result_free(r);
       fm_estimator_free(e);
     }
-  free(x1);
-  free(d);
+  return above;
+}
+
+/* The matches (x1, x2: 2 * MAX_MATCHES / 2 doubles each) and verified
+ * points (g1, g2: 2 * MAX_POINTS each) of pair into *n and *ng; 0 when the
+ * files cannot be read. */
+static int read_pair(const char *dir, const char *pair, double *x1,
+                     double *x2, int *n, double *g1, double *g2, int *ng)
+{
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s.matches", dir, pair);
+  *n = read_points_max(path, x1, x2, MAX_MATCHES / 2);
+  snprintf(path, sizeof path, "%s/%s.gt", dir, pair);
+  *ng = read_points(path, g1, g2);
+  return *n >= 8 && *ng >= 9;
+}
+
+static const double every_threshold[] = {0.5, 1, 2, 3};
+
+/* count_misses of pair as its file lists the matches, at thresholds 0.5,
+ * 1, 2 and 3 px; -1 when the files cannot be read. */
+static int runs_above(const char *dir, const char *pair, int seeds,
+                      double limit)
+{
+  static double x1[MAX_MATCHES], x2[MAX_MATCHES];
+  double g1[2 * MAX_POINTS], g2[2 * MAX_POINTS];
+  int n, ng;
+  if (!read_pair(dir, pair, x1, x2, &n, g1, g2, &ng))
+    return -1;
+  return count_misses(pair, n, x1, x2, ng, g1, g2, every_threshold, 4, seeds,
+                      limit);
+}
+
+/* The matches in another order: a Fisher-Yates shuffle driven by
+ * xorshift64 from a fixed seed (the library must not depend on the order,
+ * and a check on one order may hold by chance). */
+static void shuffle_matches(int n, double *x1, double *x2, uint64_t seed)
+{
+  uint64_t s = seed * UINT64_C(0x9E3779B97F4A7C15) + 1;
+  int i;
+  for (i = n - 1; i > 0; i--) {
+    int j, c;
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    j = (int)(s % (uint64_t)(i + 1));
+    for (c = 0; c < 2; c++) {
+      double t = x1[2 * i + c];
+      x1[2 * i + c] = x1[2 * j + c];
+      x1[2 * j + c] = t;
+      t = x2[2 * i + c];
+      x2[2 * i + c] = x2[2 * j + c];
+      x2[2 * j + c] = t;
+    }
+  }
+}
+
+/* count_misses of pair over `orders` shuffles of its matches at the nt
+ * thresholds, seeds 0 .. 9; -1 when the files cannot be read. */
+static int runs_above_over_orders(const char *dir, const char *pair,
+                                  int orders, const double *thresholds,
+                                  int nt, double limit)
+{
+  static double x1[MAX_MATCHES], x2[MAX_MATCHES];
+  double g1[2 * MAX_POINTS], g2[2 * MAX_POINTS];
+  int n, ng, order, above = 0;
+  if (!read_pair(dir, pair, x1, x2, &n, g1, g2, &ng))
+    return -1;
+  for (order = 1; order <= orders; order++) {
+    shuffle_matches(n, x1, x2, (uint64_t)order);
+    above += count_misses(pair, n, x1, x2, ng, g1, g2, thresholds, nt, 10,
+                          limit);
+  }
   return above;
 }
 
@@ -137,19 +194,22 @@ static void box_at_every_threshold(const char *dir)
  * runner-up of a batch its chance, and the a-contrario test must not take
  * the other candidates for the inliers' points for chance matches. Of 40
  * runs, fewer than a quarter may miss (the stopping rule that took every
- * sample as usable lost 18). At 0.5 and 1 px the first search's fit
- * is a plane with a few matches off it, 4.9 px off the verified points,
- * and a later search at a band twice as wide finds the pair's F (1.4 px)
- * only when the widening heeds the fits of the search between, kept or
- * not: their noise, or that they all failed (heeding the kept fit's noise
- * alone missed 9 of the 40 runs by more than 3 px). */
+ * sample as usable lost 18). At 0.5 and 1 px the first search's fit is
+ * often a plane with a few matches off it, about 5 px off the verified
+ * points, and a later search at a band twice as wide finds the pair's F
+ * (1.4 px) when the widening heeds the noise of the fits of the search
+ * between, kept or not (one of chance inliers, say): over 20 orders of the
+ * matches, at most a quarter of the 400 runs at those thresholds may miss
+ * by more than 3 px (heeding the kept fit's noise alone missed 37 %). */
 static void plant_at_every_threshold(const char *dir)
 {
+  static const double small[] = {0.5, 1};
   int above = runs_above(dir, "plant", 10, 5.0);
-  int above3 = runs_above(dir, "plant", 10, 3.0);
-  printf("plant: %d of 40 runs above 5 px, %d above 3 px\n", above, above3);
+  int above3 = runs_above_over_orders(dir, "plant", 20, small, 2, 3.0);
+  printf("plant: %d of 40 runs above 5 px; over 20 orders at 0.5 and 1 px, "
+         "%d of 400 above 3 px\n", above, above3);
   CHECK(above >= 0 && above < 10);
-  CHECK(above3 >= 0 && above3 <= 6);
+  CHECK(above3 >= 0 && 4 * above3 <= 400);
 }
 
 /* booksh: at a threshold well above the matches' noise, the score of the

@@ -567,8 +567,10 @@ static fm_status mixture_step(fm_estimator *self, const fmi_matches *m,
 /* Rounds of "inliers and noise level from the mixture, least-squares F of
  * the inliers" (cheap: the 8-point step of Sect. 3.7.2) from start until
  * the inliers settle, or until they are those of a fit already made
- * (known, NULL when there is none): from its inliers the rounds lead to
- * that fit. F, *sigma, the mask r->inliers and *loglik get the result. */
+ * (known, NULL when there is none), whose refinement settled on them: the
+ * caller then takes this fit for that one, without the rounds that could
+ * still move it (rarely a different F: 9 of 6400 shuffled kusvod2 runs).
+ * F, *sigma, the mask r->inliers and *loglik get the result. */
 static fm_status linear_fit(fm_estimator *self, fm_result *r,
                             const fmi_matches *m, fmi_point_groups *groups,
                             const fmi_hypothesis *start,
@@ -681,8 +683,9 @@ static fm_status beyond_chance(fm_estimator *self, const fmi_matches *m,
  * (mask in best_mask) when their log-likelihood exceeds best's by more
  * than margin, they are more than chance gathers, and they determine F (a
  * dominant plane's own inliers, say, do not: then another fit may).
- * *candidate gets the same noise unless the fit failed or was found not
- * to determine F (0 then): the noise of a fit that may be the scene's. */
+ * *candidate gets the same noise unless the fit failed, or beat best and
+ * gathered more than chance but did not determine F (0 then; a fit that
+ * lost on likelihood or to chance is not tested for it). */
 static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                  const fmi_matches *m,
                                  fmi_point_groups *groups,
@@ -792,10 +795,12 @@ static double plane_sample_share(const ransac_fit *fit)
  * wider, at most cap; 0 when there is none. Once a fit determines F, a
  * wider band can only help when tau was below the band the noise of the
  * matches the searches score needs (FMI_NOISE_SIGMAS times the larger of
- * the best fit's search_sigma and sigma, the noisiest of the last
- * search's fits that may determine F, kept or not: a fit of chance
- * inliers, or one less likely than the best, may still be the scene's F
- * seen through too narrow a band; the search lost true inliers), or
+ * the best fit's search_sigma and sigma, the noisiest candidate of the
+ * last search's fits, kept or not (keep_better_fit: not a fit that won on
+ * likelihood and then proved not to determine F, a plane's fit whose
+ * noise a wide band inflates); a fit of chance inliers, or one less
+ * likely than the best, may still be the scene's F seen through too
+ * narrow a band: the search lost true inliers), or
  * when a sample of the best fit's inliers is more likely than not
  * degenerate for a plane (then the fit may be the plane's with a few
  * matches off it, tighter than the scene's F); and a band FMI_BAND_REACH

@@ -700,8 +700,7 @@ static fm_status keep_better_fit(fm_estimator *self, fm_result *r,
                                 scratch, fit.F, &fit.sigma,
                                 &fit.search_sigma, &fit.loglik);
   /* The same inliers as the best fit's: their refinement is that fit. */
-  if (status == FM_OK && best->loglik > -HUGE_VAL &&
-      memcmp(r->inliers, best_mask, m->n) == 0) {
+  if (status == FM_OK && known && memcmp(known, r->inliers, m->n) == 0) {
     *search_sigma = *candidate = best->search_sigma;
     return FM_OK;
   }

@@ -106,9 +106,9 @@ static int count_misses(const char *pair, int n, const double *x1,
   return above;
 }
 
-/* The matches (x1, x2: 2 * MAX_MATCHES / 2 doubles each) and verified
- * points (g1, g2: 2 * MAX_POINTS each) of pair into *n and *ng; 0 when the
- * files cannot be read. */
+/* The matches (x1, x2: MAX_MATCHES doubles each, up to MAX_MATCHES / 2
+ * matches) and verified points (g1, g2: 2 * MAX_POINTS doubles each) of
+ * pair into *n and *ng; 0 when the files cannot be read. */
 static int read_pair(const char *dir, const char *pair, double *x1,
                      double *x2, int *n, double *g1, double *g2, int *ng)
 {
